@@ -1,0 +1,67 @@
+"""Run records and Parquet outputs of a session (docs/interfaces.md §3; SPEC §10).
+
+``RUNS.parquet`` has one row per run (run_id, meta fields, ``nuisance_*``, target speed,
+controller names, every event); ``TRACE.parquet`` concatenates the traces behind a
+``run_id`` column.  Both carry the session's provenance, extended with the pybullet and
+numpy versions and the session seed, as JSON under the Arrow schema metadata key
+``dart_s.provenance``.  Files are written to a temporary name and renamed.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import tempfile
+from collections.abc import Mapping
+from importlib.metadata import version
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pyarrow as pa
+import pyarrow.parquet as pq
+
+from sim.run import Run
+from sim.spec import RunSpec
+
+PROVENANCE_KEY = b"dart_s.provenance"
+
+
+def run_record(run: Run, spec: RunSpec) -> dict:
+    """The flat record of one run."""
+    row = {"run_id": run.run_id, **spec.meta}
+    row.update({f"nuisance_{k}": v for k, v in spec.nuisance.items()})
+    row.update(entry_speed_target_mps=spec.entry_speed_mps, controller_action=spec.action,
+               controller_airborne=spec.airborne, controller_speed_gate=spec.speed_gate)
+    row.update(run.events)
+    return row
+
+
+def provenance(session: Mapping) -> dict:
+    prov = dict(session.get("provenance") or {})
+    prov.update(pybullet_version=version("pybullet"), numpy_version=np.__version__,
+                session_seed=(session.get("session") or {}).get("seed"))
+    return prov
+
+
+def write_parquet(frame: pd.DataFrame, path: str | Path, prov: Mapping) -> None:
+    """Atomic Parquet write with the provenance in the schema metadata."""
+    table = pa.Table.from_pandas(frame, preserve_index=False)
+    meta = dict(table.schema.metadata or {})
+    meta[PROVENANCE_KEY] = json.dumps(prov, sort_keys=True).encode()
+    table = table.replace_schema_metadata(meta)
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    os.close(fd)
+    try:
+        pq.write_table(table, tmp)
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def read_provenance(path: str | Path) -> dict:
+    meta = pq.read_schema(path).metadata or {}
+    return json.loads(meta[PROVENANCE_KEY])

@@ -1,0 +1,46 @@
+"""A session: one PyBullet DIRECT connection running many runs (SPEC §7).
+
+``resetSimulation`` rebuilds the world between runs, so every run starts from the same
+state (bit-identical across resets, connections and processes, SPEC §1).  Session-level
+nuisance (``session.nuisance``) fills the keys a run's own ``nuisance`` leaves out; the
+pipeline draws the values, sim only applies and records them.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+
+import pybullet as pb
+
+from sim.run import Run, execute
+from sim.spec import RunSpec, parse_run_spec
+
+
+class Session:
+    def __init__(self, nuisance: Mapping | None = None):
+        self.nuisance = dict(nuisance or {})
+        self.client = pb.connect(pb.DIRECT)
+
+    def validate(self, spec: Mapping) -> RunSpec:
+        """Parse a run spec against this session (raises ValueError naming the field)."""
+        return parse_run_spec(spec, self.nuisance)
+
+    def run(self, spec: Mapping) -> Run:
+        return execute(self.client, self.validate(spec), dict(spec))
+
+    def close(self) -> None:
+        if self.client is not None:
+            pb.disconnect(physicsClientId=self.client)
+            self.client = None
+
+    def __enter__(self) -> Session:
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+
+def simulate(spec: Mapping) -> Run:
+    """Run one spec in a fresh connection (docs/interfaces.md §2)."""
+    with Session() as session:
+        return session.run(spec)

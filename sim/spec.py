@@ -1,0 +1,216 @@
+"""Run-spec validation (docs/interfaces.md §1).
+
+``parse_run_spec`` turns the JSON mapping into a ``RunSpec`` or raises ``ValueError``
+naming the field path (``controller.action``, ``terrain.rise_m``, ...) and the rule.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass
+
+from sim.control.latch import GROUND_ACTIONS
+from sim.terrain import PROFILES, Terrain, build_terrain, face_rise_m, load_mesh_defaults
+from sim.vehicle import Vehicle, load_vehicle
+
+AIRBORNE = ("none", "dart", "dart_unguarded")
+NUISANCE_DEFAULTS = {"friction_scale": 1.0, "damper_scale": 1.0, "mass_offset_kg": 0.0,
+                     "speed_bias_mps": 0.0, "entry_speed_offset_mps": 0.0,
+                     "start_offset_m": 0.0}
+TOP_KEYS = {"run_id", "meta", "terrain", "entry_speed_mps", "controller", "vehicle",
+            "nuisance", "timeout_s", "physics_dt_s"}
+TERRAIN_KEYS = {"profile", "angle_deg", "rise_m", "fillet_radius_m", "lip_radius_m",
+                "lip_arc_m", "runup_m", "gap_m", "washboard", "facet_deg", "width_m"}
+CONTROL_DT_S = 0.01
+
+
+@dataclass(frozen=True)
+class RunSpec:
+    run_id: str
+    meta: dict
+    terrain: Terrain
+    entry_speed_mps: float
+    action: str
+    airborne: str
+    speed_gate: bool
+    params: dict
+    vehicle: Vehicle
+    nuisance: dict
+    timeout_s: float
+    physics_dt_s: float
+    substeps: int
+
+
+def _num(value, where: str, *, lo=None, hi=None, lo_open=False) -> float:
+    if isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(value):
+        raise ValueError(f"{where}: must be a finite number, got {value!r}")
+    if lo is not None and (value < lo or (lo_open and value == lo)):
+        raise ValueError(f"{where}: must be {'>' if lo_open else '>='} {lo}, got {value!r}")
+    if hi is not None and value > hi:
+        raise ValueError(f"{where}: must be <= {hi}, got {value!r}")
+    return float(value)
+
+
+def _mapping(value, where: str) -> Mapping:
+    if not isinstance(value, Mapping):
+        raise ValueError(f"{where}: must be a mapping, got {type(value).__name__}")
+    return value
+
+
+def _unknown(m: Mapping, allowed, where: str) -> None:
+    for key in m:
+        if key not in allowed:
+            raise ValueError(f"{where + '.' if where else ''}{key}: unknown key")
+
+
+def _command(value, where: str) -> tuple[float, float, float, float]:
+    if not isinstance(value, list | tuple) or len(value) != 4:
+        raise ValueError(f"{where}: must be four element commands (fl fr rl rr)")
+    return tuple(_num(c, f"{where}[{i}]", lo=-1.0, hi=1.0) for i, c in enumerate(value))
+
+
+def _terrain(t: Mapping) -> Terrain:
+    t = dict(_mapping(t, "terrain"))
+    _unknown(t, TERRAIN_KEYS, "terrain")
+    profile = t.get("profile")
+    if profile not in PROFILES:
+        raise ValueError(f"terrain.profile: must be one of {PROFILES}, got {profile!r}")
+    mesh = load_mesh_defaults()
+    for key in ("facet_deg", "width_m"):
+        if t.get(key) is not None:
+            mesh[key] = _num(t[key], f"terrain.{key}", lo=0.0, lo_open=True)
+    if mesh["facet_deg"] > 0.5:
+        raise ValueError("terrain.facet_deg: must be <= 0.5 (SPEC §1)")
+    if profile == "flat":
+        return build_terrain(t, mesh)
+    _num(t.get("angle_deg"), "terrain.angle_deg", lo=0.0, hi=60.0, lo_open=True)
+    _num(t.get("rise_m"), "terrain.rise_m", lo=0.0, lo_open=True)
+    _num(t.get("fillet_radius_m"), "terrain.fillet_radius_m", lo=0.0, lo_open=True)
+    _num(t.get("runup_m"), "terrain.runup_m", lo=0.0, lo_open=True)
+    _num(t.get("gap_m"), "terrain.gap_m", lo=0.0)
+    if profile == "kicker":
+        _num(t.get("lip_radius_m"), "terrain.lip_radius_m", lo=0.0, lo_open=True)
+        _num(t.get("lip_arc_m"), "terrain.lip_arc_m", lo=0.0, lo_open=True)
+        if t["lip_arc_m"] / t["lip_radius_m"] >= math.radians(t["angle_deg"]):
+            raise ValueError("terrain.lip_arc_m: the lip turns the face past horizontal")
+    else:
+        for key in ("lip_radius_m", "lip_arc_m"):
+            if t.get(key) is not None:
+                raise ValueError(f"terrain.{key}: must be null on a tabletop")
+    if face_rise_m(t) <= 0.0:
+        raise ValueError("terrain.rise_m: R_f (1 - cos a) (+ lip rise) >= rise_m; "
+                         "the profile has no straight face (SPEC §1a)")
+    wb = t.get("washboard")
+    if wb is not None:
+        wb = _mapping(wb, "terrain.washboard")
+        _unknown(wb, {"amplitude_m", "wavelength_m", "count"}, "terrain.washboard")
+        _num(wb.get("amplitude_m"), "terrain.washboard.amplitude_m", lo=0.0, lo_open=True)
+        lam = _num(wb.get("wavelength_m"), "terrain.washboard.wavelength_m", lo=0.0,
+                   lo_open=True)
+        count = wb.get("count")
+        if isinstance(count, bool) or not isinstance(count, int) or count < 1:
+            raise ValueError(f"terrain.washboard.count: must be an integer >= 1, got {count!r}")
+        if count * lam >= t["runup_m"] - 5.0:
+            raise ValueError("terrain.washboard: bumps must end >= 5 m after the start")
+    return build_terrain(t, mesh)
+
+
+def _gate_table(table, where: str) -> list[dict]:
+    if not isinstance(table, list) or not table:
+        raise ValueError(f"{where}: must be a non-empty list of rows")
+    rows = []
+    for i, row in enumerate(table):
+        row = _mapping(row, f"{where}[{i}]")
+        _unknown(row, {"entry_speed_mps", "feasible"}, f"{where}[{i}]")
+        speed = _num(row.get("entry_speed_mps"), f"{where}[{i}].entry_speed_mps", lo=0.0)
+        if not isinstance(row.get("feasible"), bool):
+            raise ValueError(f"{where}[{i}].feasible: must be true or false")
+        rows.append({"entry_speed_mps": speed, "feasible": row["feasible"]})
+    return rows
+
+
+def _params(raw: Mapping, action: str, speed_gate: bool, defaults: Mapping) -> dict:
+    where = "controller.params"
+    extra = GROUND_ACTIONS[action].param_keys
+    _unknown(raw, set(defaults) | extra, where)
+    p = {**defaults, **raw}
+    p["preset_u"] = _command(p["preset_u"], f"{where}.preset_u")
+    p["preset_scale"] = _num(p["preset_scale"], f"{where}.preset_scale", lo=0.0, hi=1.0)
+    p["t_lead_s"] = _num(p["t_lead_s"], f"{where}.t_lead_s", lo=0.0)
+    p["t_pulse_s"] = _num(p["t_pulse_s"], f"{where}.t_pulse_s", lo=0.0, lo_open=True)
+    p["gamma_release"] = _num(p["gamma_release"], f"{where}.gamma_release", lo=0.0, hi=1.0)
+    p["torque_split_front"] = _num(p["torque_split_front"], f"{where}.torque_split_front",
+                                   lo=0.0, hi=1.0)
+    p["throttle_cut_m"] = _num(p["throttle_cut_m"], f"{where}.throttle_cut_m", lo=0.0)
+    if p["airborne_u"] is not None:
+        p["airborne_u"] = _command(p["airborne_u"], f"{where}.airborne_u")
+    p["dart_gain_nm_per_radps"] = _num(p["dart_gain_nm_per_radps"],
+                                       f"{where}.dart_gain_nm_per_radps", lo=0.0, lo_open=True)
+    p["dart_t_min_s"] = _num(p["dart_t_min_s"], f"{where}.dart_t_min_s", lo=0.0, lo_open=True)
+    if p["gate_table"] is not None:
+        p["gate_table"] = _gate_table(p["gate_table"], f"{where}.gate_table")
+    elif speed_gate:
+        raise ValueError(f"{where}.gate_table: required when controller.speed_gate is true")
+    return p
+
+
+def parse_run_spec(spec: Mapping, session_nuisance: Mapping | None = None) -> RunSpec:
+    """Validate one run spec; ``session_nuisance`` fills nuisance keys the run omits."""
+    spec = _mapping(spec, "spec")
+    _unknown(spec, TOP_KEYS, "")
+    for key in ("run_id", "terrain", "entry_speed_mps", "controller"):
+        if key not in spec:
+            raise ValueError(f"{key}: required")
+    run_id = spec["run_id"]
+    if not isinstance(run_id, str) or not run_id:
+        raise ValueError("run_id: must be a non-empty string")
+    meta = dict(_mapping(spec.get("meta", {}), "meta"))
+    for key, value in meta.items():
+        if not (value is None or isinstance(value, str | int | float | bool)):
+            raise ValueError(f"meta.{key}: must be a scalar (the run record is flat)")
+    terrain = _terrain(spec["terrain"])
+    speed = _num(spec["entry_speed_mps"], "entry_speed_mps", lo=0.0, hi=40.0)
+    if terrain.lip_x is not None and speed <= 0.0:
+        raise ValueError("entry_speed_mps: must be > 0 on a ramp profile")
+
+    nuisance = dict(NUISANCE_DEFAULTS)
+    for source, where in ((session_nuisance or {}, "session.nuisance"),
+                          (spec.get("nuisance") or {}, "nuisance")):
+        source = _mapping(source, where)
+        _unknown(source, NUISANCE_DEFAULTS, where)
+        for key, value in source.items():
+            nuisance[key] = _num(value, f"{where}.{key}")
+    for key in ("friction_scale", "damper_scale"):
+        _num(nuisance[key], f"nuisance.{key}", lo=0.0, lo_open=True)
+
+    vehicle = load_vehicle(_mapping(spec.get("vehicle") or {}, "vehicle"),
+                           mass_offset_kg=nuisance["mass_offset_kg"])
+
+    ctrl = _mapping(spec["controller"], "controller")
+    _unknown(ctrl, {"action", "airborne", "speed_gate", "params"}, "controller")
+    action = ctrl.get("action")
+    if action not in GROUND_ACTIONS:
+        raise ValueError(f"controller.action: must be one of {sorted(GROUND_ACTIONS)}, "
+                         f"got {action!r}")
+    airborne = ctrl.get("airborne", "none")
+    if airborne not in AIRBORNE:
+        raise ValueError(f"controller.airborne: must be one of {AIRBORNE}, got {airborne!r}")
+    speed_gate = ctrl.get("speed_gate", False)
+    if not isinstance(speed_gate, bool):
+        raise ValueError("controller.speed_gate: must be true or false")
+    if speed_gate and terrain.lip_x is None:
+        raise ValueError("controller.speed_gate: needs a ramp profile (no lip on flat)")
+    params = _params(_mapping(ctrl.get("params") or {}, "controller.params"), action,
+                     speed_gate, vehicle.controller_defaults)
+
+    timeout = _num(spec.get("timeout_s", 30.0), "timeout_s", lo=0.0, lo_open=True, hi=600.0)
+    dt = _num(spec.get("physics_dt_s", 0.001), "physics_dt_s", lo=0.0, lo_open=True)
+    substeps = round(CONTROL_DT_S / dt)
+    if substeps < 1 or abs(substeps * dt - CONTROL_DT_S) > 1e-12 or substeps > 100:
+        raise ValueError(f"physics_dt_s: must divide the 10 ms control step into 1-100 "
+                         f"sub-steps, got {dt!r}")
+    return RunSpec(run_id=run_id, meta=meta, terrain=terrain, entry_speed_mps=speed,
+                   action=action, airborne=airborne, speed_gate=speed_gate, params=params,
+                   vehicle=vehicle, nuisance=nuisance, timeout_s=timeout, physics_dt_s=dt,
+                   substeps=substeps)

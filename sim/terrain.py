@@ -1,0 +1,170 @@
+"""Ramp profiles (SPEC §2; paper Sec. IV and Fig. 2b) as (x, z) polylines and meshes.
+
+The ground, the gap floor and the flat landing are one plane at z = 0 (θ_surf = 0).  A
+ramp is a static concave triangle mesh extruded across y from its (x, z) profile:
+
+- tabletop: concave entry fillet (radius R_f, tangent to the ground at x = 0), straight
+  face at α up to the rise, abrupt termination (vertical back face, no convex lip);
+- kicker: as tabletop, but the face rolls over a convex exit lip of radius R and arc
+  length s, so it leaves at α − s/R;
+- washboard: sinusoidal bumps ending at the fillet start (roughness flag true).
+
+Arcs are cut into facets of at most ``facet_deg`` (SPEC §1: 0.25–0.5°).  The landing zone
+starts ``gap_m`` beyond the back face; it is recorded, the surface there is the plane.
+"""
+
+from __future__ import annotations
+
+import functools
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import yaml
+
+TERRAIN_YAML = Path(__file__).resolve().parents[1] / "protocol" / "terrain.yaml"
+PROFILES = ("flat", "tabletop", "kicker")
+
+
+@functools.cache
+def _mesh_section() -> tuple:
+    with open(TERRAIN_YAML, encoding="utf-8") as fh:
+        return tuple(yaml.safe_load(fh)["mesh"].items())
+
+
+def load_mesh_defaults() -> dict:
+    """The ``mesh`` section of protocol/terrain.yaml (facet size, width, bump sampling),
+    read once per process."""
+    return dict(_mesh_section())
+
+
+@dataclass(frozen=True)
+class Terrain:
+    """A resolved profile.  x = 0 is the fillet start; the car starts at ``start_x``."""
+
+    profile: str
+    angle: float                     # face angle α (rad); 0 on flat
+    rise: float
+    fillet_radius: float
+    lip_radius: float | None
+    lip_arc: float | None
+    runup: float
+    gap: float
+    washboard: tuple[float, float, int] | None   # amplitude (m), wavelength (m), count
+    points: tuple[tuple[float, float], ...]      # surface polyline up to the lip top
+    face_start_x: float              # end of the fillet, start of the straight face
+    lip_x: float | None              # ramp termination (top of the back face); None on flat
+    width: float
+    theta_surf: float = 0.0          # landing-surface pitch (flat landing)
+
+    fillet_start_x: float = 0.0
+
+    @property
+    def start_x(self) -> float:
+        return 0.0 if self.profile == "flat" else -self.runup
+
+    @property
+    def landing_zone_x(self) -> float:
+        return math.nan if self.lip_x is None else self.lip_x + self.gap
+
+    @property
+    def rough(self) -> bool:
+        return self.washboard is not None
+
+    @property
+    def exit_angle(self) -> float:
+        """Surface angle at the termination (α on a tabletop, α − s/R on a kicker)."""
+        if self.lip_radius is None:
+            return self.angle
+        return self.angle - self.lip_arc / self.lip_radius
+
+    def surface_height(self, x: float) -> float:
+        """Height of the top surface at x (the plane outside the ramp)."""
+        if self.lip_x is None or x <= self.points[0][0] or x > self.lip_x:
+            return 0.0
+        xs, zs = self._xz
+        return float(np.interp(x, xs, zs))
+
+    @functools.cached_property
+    def _xz(self) -> tuple[np.ndarray, np.ndarray]:
+        arr = np.asarray(self.points)
+        return arr[:, 0], arr[:, 1]
+
+    def mesh(self) -> tuple[list[list[float]], list[int]]:
+        """Vertices and triangle indices of the ramp (top surface and back face)."""
+        half = self.width / 2.0
+        vertices: list[list[float]] = []
+        for x, z in self.points:
+            vertices += [[x, -half, z], [x, half, z]]
+        indices: list[int] = []
+        for i in range(len(self.points) - 1):
+            a, d, b, c = 2 * i, 2 * i + 1, 2 * i + 2, 2 * i + 3
+            indices += [a, b, c, a, c, d]
+        top_r, top_l = len(vertices) - 2, len(vertices) - 1
+        vertices += [[self.lip_x, -half, 0.0], [self.lip_x, half, 0.0]]
+        bot_r, bot_l = top_r + 2, top_r + 3
+        indices += [top_r, bot_r, bot_l, top_r, bot_l, top_l]
+        return vertices, indices
+
+
+def _arc_steps(sweep: float, facet_deg: float) -> int:
+    return max(1, math.ceil(math.degrees(sweep) / facet_deg - 1e-9))
+
+
+def build_terrain(t: Mapping, mesh: Mapping) -> Terrain:
+    """Profile geometry from a validated terrain mapping (see sim.spec)."""
+    if t["profile"] == "flat":
+        return Terrain(profile="flat", angle=0.0, rise=0.0, fillet_radius=0.0,
+                       lip_radius=None, lip_arc=None, runup=0.0, gap=0.0, washboard=None,
+                       points=((0.0, 0.0),), face_start_x=math.nan, lip_x=None,
+                       width=float(mesh["width_m"]))
+    facet = float(mesh["facet_deg"])
+    alpha = math.radians(t["angle_deg"])
+    rise, r_f = float(t["rise_m"]), float(t["fillet_radius_m"])
+    pts: list[tuple[float, float]] = []
+    wb = t.get("washboard")
+    washboard = None
+    if wb:
+        amp, lam, count = float(wb["amplitude_m"]), float(wb["wavelength_m"]), int(wb["count"])
+        washboard = (amp, lam, count)
+        n = int(mesh["washboard_points_per_wavelength"]) * count
+        for k in range(n):
+            x = -count * lam + k * lam * count / n
+            pts.append((x, amp * 0.5 * (1.0 - math.cos(2.0 * math.pi * x / lam))))
+    n_f = _arc_steps(alpha, facet)
+    for k in range(n_f + 1):
+        phi = alpha * k / n_f
+        pts.append((r_f * math.sin(phi), r_f * (1.0 - math.cos(phi))))
+    face_start_x, z_face0 = pts[-1]
+    lip_rise = 0.0
+    if t["profile"] == "kicker":
+        r_l, arc = float(t["lip_radius_m"]), float(t["lip_arc_m"])
+        sweep = arc / r_l
+        lip_rise = r_l * (math.cos(alpha - sweep) - math.cos(alpha))
+    z_face1 = rise - lip_rise
+    x_face1 = face_start_x + (z_face1 - z_face0) / math.tan(alpha)
+    pts.append((x_face1, z_face1))
+    if t["profile"] == "kicker":
+        cx, cz = x_face1 + r_l * math.sin(alpha), z_face1 - r_l * math.cos(alpha)
+        n_l = _arc_steps(sweep, facet)
+        for k in range(1, n_l + 1):
+            phi = alpha - sweep * k / n_l
+            pts.append((cx - r_l * math.sin(phi), cz + r_l * math.cos(phi)))
+    return Terrain(
+        profile=t["profile"], angle=alpha, rise=rise, fillet_radius=r_f,
+        lip_radius=t.get("lip_radius_m"), lip_arc=t.get("lip_arc_m"),
+        runup=float(t["runup_m"]), gap=float(t["gap_m"]), washboard=washboard,
+        points=tuple(pts), face_start_x=face_start_x, lip_x=pts[-1][0],
+        width=float(mesh["width_m"]))
+
+
+def face_rise_m(t: Mapping) -> float:
+    """Rise left for the straight face after fillet and lip; must be > 0 (SPEC §1a)."""
+    alpha = math.radians(t["angle_deg"])
+    left = t["rise_m"] - t["fillet_radius_m"] * (1.0 - math.cos(alpha))
+    if t["profile"] == "kicker":
+        sweep = t["lip_arc_m"] / t["lip_radius_m"]
+        left -= t["lip_radius_m"] * (math.cos(alpha - sweep) - math.cos(alpha))
+    return left

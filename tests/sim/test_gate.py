@@ -1,0 +1,49 @@
+"""DART speed gate (SPEC §4): pass / reshape / refuse at the latch."""
+
+import pytest
+
+from sim.control.approach import latch_distance
+from sim.control.gate import speed_gate
+from tests.sim.conftest import jump_spec
+
+TABLE = [{"entry_speed_mps": v, "feasible": ok}
+         for v, ok in ((11.0, True), (12.0, True), (13.0, True), (14.0, False), (15.0, False))]
+
+
+def test_gate_decisions():
+    assert speed_gate(TABLE, 12.9, 20.0, 4.0).decision == "pass"
+    reshape = speed_gate(TABLE, 15.0, 20.0, 4.0)
+    assert (reshape.decision, reshape.target_mps) == ("reshape", 13.0)
+    assert speed_gate(TABLE, 15.0, 2.0, 4.0).decision == "refuse"   # no runway to slow
+    never = [{**row, "feasible": False} for row in TABLE]
+    assert speed_gate(never, 12.0, 20.0, 4.0).decision == "refuse"
+
+
+def test_latch_distance():
+    assert latch_distance(13.0, 2.0, 6.0, 2.0) == pytest.approx(26.0)
+    assert latch_distance(30.0, 2.0, 6.0, 2.0) == pytest.approx(900.0 / 12.0 + 2.0)
+
+
+def _gated(speed, table):
+    return jump_spec(speed=speed, airborne="dart",
+                     controller={"action": "neutral", "airborne": "dart", "speed_gate": True,
+                                 "params": {"gate_table": table}})
+
+
+def test_refusal_stops_before_the_lip(run_cached):
+    never = [{**row, "feasible": False} for row in TABLE]
+    run = run_cached(_gated(13.0, never))
+    ev = run.events
+    assert ev["gate_decision"] == "refuse" and ev["reason"] == "refused" and ev["complete"]
+    assert ev["stop_margin_m"] > 5.0
+    assert run.trace.phase.iloc[-1] == "STOP"
+    assert run.trace.x_m.max() < ev["fillet_start_x_m"]
+    assert ev["d_latch_m"] == pytest.approx(26.0, abs=0.2)
+
+
+def test_reshape_slows_takeoff(run_cached):
+    shaped = run_cached(_gated(15.0, TABLE)).events
+    plain = run_cached(jump_spec(speed=15.0, airborne="dart")).events
+    assert shaped["gate_decision"] == "reshape" and shaped["gate_target_mps"] == 13.0
+    assert shaped["takeoff_v_mps"] < plain["takeoff_v_mps"] - 1.0
+    assert shaped["complete"]

@@ -1,0 +1,70 @@
+"""Bad input raises ValueError naming the field path (docs/interfaces.md §1)."""
+
+import copy
+import re
+
+import pytest
+
+from sim.spec import parse_run_spec
+from tests.sim.conftest import flat_spec, jump_spec
+
+
+def _with(spec, path, value):
+    spec = copy.deepcopy(spec)
+    node = spec
+    keys = path.split(".")
+    for key in keys[:-1]:
+        node = node.setdefault(key, {})
+    node[keys[-1]] = value
+    return spec
+
+
+CASES = [
+    ("controller.action", "selector_typo", "controller.action"),
+    ("controller.airborne", "dart2", "controller.airborne"),
+    ("controller.params.preset_u", [1.0, 1.0, -1.5, -1.0], "controller.params.preset_u[2]"),
+    ("controller.params.airborne_u", [0.0, 2.0, 0.0, 0.0],
+     "controller.params.airborne_u[1]"),
+    ("controller.params.gamma_release", 1.5, "controller.params.gamma_release"),
+    ("controller.params.not_a_param", 1.0, "controller.params.not_a_param"),
+    ("controller.speed_gate", True, "controller.params.gate_table"),
+    ("terrain.rise_m", -3.0, "terrain.rise_m"),
+    ("terrain.rise_m", 1.5, "terrain.rise_m"),        # R_f (1 - cos 35°) = 1.81 m ≥ rise
+    ("terrain.profile", "halfpipe", "terrain.profile"),
+    ("terrain.angle_deg", "35", "terrain.angle_deg"),
+    ("terrain.lip_radius_m", 35.0, "terrain.lip_radius_m"),   # tabletop has no lip
+    ("terrain.washboard", {"amplitude_m": 0.04, "wavelength_m": 2.0, "count": 0},
+     "terrain.washboard.count"),
+    ("terrain.facet_deg", 1.0, "terrain.facet_deg"),
+    ("vehicle.suspension.stroke_ratio", 0.5, "vehicle.suspension.stroke_ratio"),
+    ("vehicle.suspension.spring_rate", 1.0, "vehicle.suspension.spring_rate"),
+    ("nuisance.friction_scale", 0.0, "nuisance.friction_scale"),
+    ("nuisance.wind", 1.0, "nuisance.wind"),
+    ("physics_dt_s", 0.003, "physics_dt_s"),
+    ("timeout_s", -1.0, "timeout_s"),
+    ("entry_speed_mps", -2.0, "entry_speed_mps"),
+    ("unknown_top", 1, "unknown_top"),
+]
+
+
+@pytest.mark.parametrize(("path", "value", "field"), CASES)
+def test_bad_input_names_the_field(path, value, field):
+    with pytest.raises(ValueError, match=re.escape(field)):
+        parse_run_spec(_with(jump_spec(), path, value))
+
+
+def test_kicker_needs_lip_geometry():
+    spec = _with(jump_spec(), "terrain.profile", "kicker")
+    with pytest.raises(ValueError, match=re.escape("terrain.lip_radius_m")):
+        parse_run_spec(spec)
+
+
+def test_selector_is_not_a_builtin_action():
+    with pytest.raises(ValueError, match=re.escape("controller.action")):
+        parse_run_spec(_with(jump_spec(), "controller.action", "selector"))
+
+
+def test_valid_specs_parse():
+    assert parse_run_spec(jump_spec()).substeps == 10
+    assert parse_run_spec(jump_spec(physics_dt_s=0.0005)).substeps == 20
+    assert parse_run_spec(flat_spec()).terrain.lip_x is None
