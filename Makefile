@@ -6,9 +6,10 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.lock-installed
 PROFILE ?= default
+PROTOCOL ?= default
 CORES  ?= 2
 
-.PHONY: run test test-all lint bench freeze lock clean-results
+.PHONY: run test test-all test-slurm lint bench freeze unlock lock clean-results
 
 $(STAMP): requirements.lock
 	$(PYTHON) -m venv $(VENV)
@@ -18,7 +19,8 @@ $(STAMP): requirements.lock
 	touch $(STAMP)
 
 run: $(STAMP)
-	$(BIN)/snakemake --workflow-profile workflow/profiles/$(PROFILE) --cores $(CORES)
+	$(BIN)/snakemake --workflow-profile workflow/profiles/$(PROFILE) --cores $(CORES) \
+	  --config protocol_profile=$(PROTOCOL)
 
 test: $(STAMP)
 	$(BIN)/pytest -m "not slow"
@@ -34,7 +36,11 @@ bench: $(STAMP)
 	$(BIN)/python benchmarks/bench_stats.py
 
 freeze: $(STAMP)
-	$(BIN)/python -m pipeline freeze
+	$(BIN)/python -m pipeline freeze $(if $(REASON),--reason "$(REASON)")
+
+unlock: $(STAMP)
+	$(BIN)/snakemake --workflow-profile workflow/profiles/$(PROFILE) --unlock \
+	  --config protocol_profile=$(PROTOCOL)
 
 lock:
 	$(PYTHON) -m venv /tmp/dart-s-lock-venv

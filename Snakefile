@@ -1,0 +1,35 @@
+"""DART-S reproduction: protocol -> sessions (sim) -> run tables -> effects -> report.
+
+    snakemake --workflow-profile workflow/profiles/default --cores 2
+    snakemake ... --config protocol_profile=ci
+
+The protocol profile is loaded, schema- and semantically validated, checked against
+protocol/prereg.lock and design-checked when this file is parsed (workflow/rules/
+protocol.smk): an invalid or unfrozen protocol stops the workflow before any job.
+docs/pipeline.md describes the DAG, the outputs and their schemas.
+"""
+
+from snakemake.utils import min_version, validate
+
+min_version("9.0")
+
+
+configfile: "workflow/config.yaml"
+
+
+validate(config, "workflow/schemas/config.schema.yaml")
+
+
+include: "workflow/rules/common.smk"
+include: "workflow/rules/protocol.smk"
+include: "workflow/rules/sessions.smk"
+include: "workflow/rules/endpoints.smk"
+include: "workflow/rules/effects.smk"
+include: "workflow/rules/report.smk"
+
+
+rule all:
+    default_target: True
+    localrule: True
+    input:
+        layout.REPORT,

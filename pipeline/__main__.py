@@ -1,0 +1,127 @@
+"""Command line of the pipeline: the commands the Snakemake rules (and `make freeze`) call.
+
+    python -m pipeline freeze [--profile P ...] [--reason TEXT]
+    python -m pipeline check   --profile P [--out results/protocol/P.check.json]
+    python -m pipeline spec    --profile P --study S --condition C --session N --out F.json
+    python -m pipeline runs    --profile P --study S --out results/S/runs.parquet
+    python -m pipeline effects --profile P --study S --runs results/S/runs.parquet
+                               --out results/S/effects.parquet
+    python -m pipeline report  --profile P --out results/report.md
+
+Every command except ``freeze`` loads the profile, validates it and refuses to run
+unless its hash equals the one frozen in protocol/prereg.lock. A violation prints
+``error: <file>: field '<path>': <rule>: <detail>`` and exits with status 2.
+"""
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+import pyarrow.parquet as pq
+
+from pipeline import design, expand, freeze, protocol, provenance, report, tables
+from pipeline.errors import ProtocolError
+
+
+def _frozen(args) -> protocol.Protocol:
+    """The validated profile, refused unless frozen and design-checked."""
+    proto = protocol.load(args.profile, args.protocol_dir)
+    freeze.verify(proto)
+    design.check(proto)
+    return proto
+
+
+def _write_json(path: Path, value) -> None:
+    """Atomically write ``value`` as indented, key-sorted JSON."""
+    text = json.dumps(value, indent=2, sort_keys=True) + "\n"
+    provenance.atomic_write_bytes(Path(path), text.encode("utf-8"))
+
+
+def cmd_freeze(args) -> None:
+    """Validate and freeze profiles into protocol/prereg.lock."""
+    entries = freeze.freeze(args.protocol_dir, args.profile or None, args.reason)
+    for entry in entries:
+        kind = "preregistered" if entry["previous_sha256"] is None else "DEVIATION re-frozen"
+        print(f"{entry['profile']}: {kind} {entry['protocol_sha256']} "
+              f"({freeze.describe_changes(entry['changed'])})")
+    if not entries:
+        print("protocol unchanged; lock not rewritten")
+
+
+def cmd_check(args) -> None:
+    """Validate the profile, check lock and design; refresh the stamp if --out is given."""
+    proto = _frozen(args)
+    if args.out:
+        freeze.refresh_stamp(proto, args.out)
+    print(f"{proto.profile}: valid and frozen, protocol_sha256 {proto.sha256}")
+
+
+def cmd_spec(args) -> None:
+    """Write the session spec JSON of one (study, condition, session)."""
+    proto = _frozen(args)
+    prov = provenance.make(proto)
+    _write_json(args.out, expand.session_spec(proto, args.study, args.condition, args.session,
+                                              prov))
+
+
+def cmd_runs(args) -> None:
+    """Assemble the run table of a study (records, endpoints, gate flags)."""
+    proto = _frozen(args)
+    frame, extra = tables.run_table(proto, args.study)
+    provenance.write_table(frame, args.out, provenance.make(proto, study=args.study, **extra))
+
+
+def cmd_effects(args) -> None:
+    """Compute the effects table of a study from its run table."""
+    proto = _frozen(args)
+    prov = tables.check_same_protocol(Path(args.runs), proto)
+    runs = pq.read_table(args.runs).to_pandas()
+    effects = tables.effects_table(proto, args.study, runs)
+    provenance.write_table(effects, args.out, provenance.make(
+        proto, study=args.study, session_seeds=prov.get("session_seeds"),
+        bootstrap=proto.analysis["bootstrap"], alpha=proto.analysis["alpha"]))
+
+
+def cmd_report(args) -> None:
+    """Write the minimal markdown report of the profile."""
+    proto = _frozen(args)
+    provenance.atomic_write_bytes(Path(args.out), report.render(proto).encode("utf-8"))
+
+
+def parser() -> argparse.ArgumentParser:
+    top = argparse.ArgumentParser(prog="python -m pipeline", description=__doc__,
+                                  formatter_class=argparse.RawDescriptionHelpFormatter)
+    top.add_argument("--protocol-dir", type=Path, default=protocol.PROTOCOL_DIR)
+    sub = top.add_subparsers(dest="command", required=True)
+    p = sub.add_parser("freeze", help="validate and freeze profiles into prereg.lock")
+    p.add_argument("--profile", action="append", help="profile to freeze (default: all)")
+    p.add_argument("--reason", default="", help="why (recorded; required in spirit for "
+                                                "a re-freeze, which is a deviation)")
+    p.set_defaults(func=cmd_freeze)
+    for name, func, extra in (("check", cmd_check, ()), ("spec", cmd_spec,
+                              ("study", "condition", "session")),
+                              ("runs", cmd_runs, ("study",)),
+                              ("effects", cmd_effects, ("study", "runs")),
+                              ("report", cmd_report, ())):
+        p = sub.add_parser(name, help=(func.__doc__ or name))
+        p.add_argument("--profile", required=True)
+        p.add_argument("--out", type=Path, required=name != "check")
+        for arg in extra:
+            p.add_argument(f"--{arg}", required=True, type=int if arg == "session" else str)
+        p.set_defaults(func=func)
+    return top
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = parser().parse_args(argv)
+    try:
+        args.func(args)
+    except ProtocolError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,49 @@
+"""Design check: can each confirmatory contrast reach alpha at its declared S?
+
+The exact sign-flip test over S session effects has 2^S equally likely sign
+patterns, so its smallest attainable p is 2/2^S two-sided (the identity and its
+mirror) and 1/2^S one-sided. Holm's first (most lenient) step multiplies the
+smallest raw p of a family of m contrasts by m, so a confirmatory contrast can
+only pass if m * p_min < alpha (``analysis.contrasts``: a claim needs p_holm < alpha).
+"""
+
+from pipeline.errors import ProtocolError
+
+
+def min_attainable_p(sessions: int, alternative: str) -> float:
+    """Smallest p of the exact sign-flip test at S = ``sessions``."""
+    return (2.0 if alternative == "two-sided" else 1.0) / 2.0**sessions
+
+
+def design_rows(protocol) -> list[dict]:
+    """One row per contrast: S, family size m, p_min and the Holm bound m * p_min."""
+    alpha = protocol.analysis["alpha"]
+    rows = []
+    for family_id, family in protocol.families.items():
+        sessions = protocol.studies[family["study"]]["sessions"]
+        size = len(family["contrasts"])
+        for index, contrast in enumerate(family["contrasts"]):
+            p_min = min_attainable_p(sessions, contrast["alternative"])
+            rows.append({"family": family_id, "index": index, "contrast": contrast["id"],
+                         "status": contrast["status"], "sessions": sessions,
+                         "family_size": size, "alternative": contrast["alternative"],
+                         "p_min": p_min, "holm_bound": size * p_min,
+                         "reachable": size * p_min < alpha})
+    return rows
+
+
+def check(protocol) -> list[dict]:
+    """Refuse a confirmatory contrast whose best Holm-adjusted p is not below alpha."""
+    alpha = protocol.analysis["alpha"]
+    rows = design_rows(protocol)
+    for row in rows:
+        if row["status"] == "confirmatory" and not row["reachable"]:
+            side = "2/2^S" if row["alternative"] == "two-sided" else "1/2^S"
+            raise ProtocolError(
+                protocol.path(f"claims/{row['family']}.yaml"), f"contrasts[{row['index']}]",
+                "design cannot reach alpha",
+                f"contrast '{row['contrast']}': S = {row['sessions']} sessions, "
+                f"{row['alternative']} p_min = {side} = {row['p_min']:.6g}, times family "
+                f"size m = {row['family_size']} gives {row['holm_bound']:.6g} >= alpha = "
+                f"{alpha:g}; add sessions or make it descriptive")
+    return rows

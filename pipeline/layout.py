@@ -1,0 +1,24 @@
+"""Relative paths of every pipeline output, shared by the Snakefile and the CLI."""
+
+RESULTS = "results"
+CHECK = f"{RESULTS}/protocol/{{profile}}.check.json"
+SPEC = f"{RESULTS}/specs/study={{study}}/condition={{condition}}/session={{session}}.json"
+SESSION_RUNS = (f"{RESULTS}/sessions/study={{study}}/condition={{condition}}/"
+                f"session={{session}}/runs.parquet")
+SESSION_TRACE = (f"{RESULTS}/traces/study={{study}}/condition={{condition}}/"
+                 f"session={{session}}/part-0.parquet")
+STUDY_RUNS = f"{RESULTS}/{{study}}/runs.parquet"
+STUDY_EFFECTS = f"{RESULTS}/{{study}}/effects.parquet"
+REPORT = f"{RESULTS}/report.md"
+LOGS = f"{RESULTS}/logs"
+
+
+def sessions_of(study: dict) -> list[tuple[str, int]]:
+    """(condition, session index) of every session of a study, sessions 1-based."""
+    return [(c["id"], s) for c in study["conditions"] for s in range(1, study["sessions"] + 1)]
+
+
+def session_paths(template: str, study_id: str, study: dict) -> list[str]:
+    """``template`` filled for every session of a study."""
+    return [template.format(study=study_id, condition=c, session=s)
+            for c, s in sessions_of(study)]

@@ -1,0 +1,208 @@
+"""Load one protocol profile: parse, validate against the JSON Schemas, resolve.
+
+A profile (``protocol/profiles/<name>.yaml``) selects studies and claim families.
+The profile's *closure* is the profile file, the shared files (``SHARED_FILES``) and
+the study and claim files it selects; the closure is what the profile's hash covers
+(``Protocol.sha256``) and what ``prereg.lock`` freezes.
+"""
+
+from dataclasses import dataclass, field
+from functools import cached_property
+from pathlib import Path
+from typing import Any
+
+import jsonschema
+import yaml
+
+from pipeline import semantics
+from pipeline.canonical import sha256_of
+from pipeline.errors import ProtocolError
+
+SCHEMA_DIR = Path(__file__).resolve().parent.parent / "workflow" / "schemas"
+PROTOCOL_DIR = Path("protocol")
+SHARED_FILES = ("analysis.yaml", "controllers.yaml", "endpoints.yaml", "gates.yaml",
+                "noise.yaml", "terrain.yaml", "vehicle.yaml")
+
+
+def schema_name(rel: str) -> str:
+    """The schema (``workflow/schemas/<name>.schema.yaml``) a protocol file obeys."""
+    folder, _, stem = rel.rpartition("/")
+    return {"studies": "study", "claims": "claims", "profiles": "profile"}.get(
+        folder, stem.removesuffix(".yaml"))
+
+
+def load_schema(name: str) -> dict:
+    """Read one JSON Schema (YAML syntax) from ``SCHEMA_DIR``."""
+    path = SCHEMA_DIR / f"{name}.schema.yaml"
+    if not path.is_file():
+        raise ProtocolError(str(path), "", "schema file missing")
+    return yaml.safe_load(path.read_text(encoding="utf-8"))
+
+
+def format_path(parts) -> str:
+    """``['conditions', 0, 'id']`` -> ``conditions[0].id``."""
+    out = ""
+    for part in parts:
+        out += f"[{part}]" if isinstance(part, int) else (f".{part}" if out else str(part))
+    return out
+
+
+def _error_field(error: jsonschema.ValidationError) -> str:
+    """Field path of a schema error; a missing or extra key is named itself."""
+    parts = list(error.absolute_path)
+    if error.validator == "required" and isinstance(error.instance, dict):
+        missing = [k for k in error.validator_value if k not in error.instance]
+        parts += missing[:1]
+    elif error.validator == "additionalProperties" and isinstance(error.instance, dict):
+        allowed = set(error.schema.get("properties", {}))
+        extra = sorted(k for k in error.instance if k not in allowed)
+        parts += extra[:1]
+    return format_path(parts)
+
+
+def _most_relevant(error: jsonschema.ValidationError) -> jsonschema.ValidationError:
+    """Descend into a oneOf/anyOf error: the branch whose ``const`` discriminators hold
+    and which has the fewest errors explains the failure best."""
+    while error.context:
+        branches: dict[Any, list] = {}
+        for sub in error.context:
+            branches.setdefault(sub.schema_path[0], []).append(sub)
+        viable = [errs for errs in branches.values()
+                  if not any(e.validator == "const" for e in errs)]
+        if not viable:
+            return jsonschema.exceptions.best_match([error])
+        errs = min(viable, key=len)
+        error = sorted(errs, key=lambda e: (format_path(e.absolute_path), e.validator))[0]
+    return error
+
+
+def validate(document: Any, schema: dict, file: str) -> None:
+    """Raise ``ProtocolError`` for the first (by field path) schema violation."""
+    validator = jsonschema.Draft202012Validator(schema)
+    errors = sorted(validator.iter_errors(document),
+                    key=lambda e: (format_path(e.absolute_path), e.validator))
+    if errors:
+        best = _most_relevant(max(errors, key=jsonschema.exceptions.relevance))
+        raise ProtocolError(file, _error_field(best), f"schema rule '{best.validator}'",
+                            best.message)
+
+
+def parse_file(root: Path, rel: str) -> Any:
+    """Parse and schema-validate one protocol file given relative to ``root``."""
+    path = root / rel
+    if not path.is_file():
+        raise ProtocolError(str(path), "", "file missing")
+    try:
+        document = yaml.safe_load(path.read_text(encoding="utf-8"))
+    except yaml.YAMLError as exc:
+        raise ProtocolError(str(path), "", "not valid YAML", str(exc)) from exc
+    validate(document, load_schema(schema_name(rel)), str(path))
+    return document
+
+
+@dataclass(frozen=True)
+class Protocol:
+    """A validated protocol profile: ``documents`` maps closure paths to content."""
+
+    profile: str
+    root: Path
+    documents: dict[str, Any] = field(repr=False)
+
+    def path(self, rel: str) -> str:
+        """Display path of a closure file (``protocol/studies/x.yaml``)."""
+        return str(self.root / rel)
+
+    @cached_property
+    def sha256(self) -> str:
+        """Canonical hash of the closure (see ``pipeline.canonical``)."""
+        return sha256_of(self.documents)
+
+    @cached_property
+    def file_hashes(self) -> dict[str, str]:
+        """Canonical hash of every closure file."""
+        return {rel: sha256_of(doc) for rel, doc in sorted(self.documents.items())}
+
+    @property
+    def profile_doc(self) -> dict:
+        return self.documents[f"profiles/{self.profile}.yaml"]
+
+    @property
+    def studies(self) -> dict[str, dict]:
+        """Selected studies by id, in profile order."""
+        return {s: self.documents[f"studies/{s}.yaml"] for s in self.profile_doc["studies"]}
+
+    @property
+    def families(self) -> dict[str, dict]:
+        """Selected claim families by id, in profile order."""
+        return {c: self.documents[f"claims/{c}.yaml"] for c in self.profile_doc["claims"]}
+
+    @property
+    def controllers(self) -> dict[str, dict]:
+        return self.documents["controllers.yaml"]["controllers"]
+
+    @property
+    def noise_models(self) -> dict[str, dict]:
+        return self.documents["noise.yaml"]["models"]
+
+    @property
+    def gate_sets(self) -> dict[str, dict]:
+        return self.documents["gates.yaml"]["gate_sets"]
+
+    @property
+    def analysis(self) -> dict:
+        return self.documents["analysis.yaml"]
+
+    @property
+    def endpoints(self) -> dict:
+        return self.documents["endpoints.yaml"]
+
+    @property
+    def vehicle(self) -> dict:
+        return self.documents["vehicle.yaml"]
+
+    @property
+    def terrain(self) -> dict:
+        return self.documents["terrain.yaml"]
+
+    def contrasts(self, study: str) -> list[dict]:
+        """Contrast specs (docs/interfaces.md section 5) of the study's families."""
+        specs = []
+        for family_id, family in self.families.items():
+            if family["study"] != study:
+                continue
+            for contrast in family["contrasts"]:
+                spec = {k: v for k, v in contrast.items() if k != "gates"}
+                spec["family"] = family_id
+                spec["gates"] = dict(self.gate_sets[contrast["gates"]])
+                specs.append(spec)
+        return specs
+
+
+def available_profiles(root: Path = PROTOCOL_DIR) -> list[str]:
+    """Names of the profile files under ``root/profiles``."""
+    return sorted(p.stem for p in (root / "profiles").glob("*.yaml"))
+
+
+def load(profile: str, root: Path = PROTOCOL_DIR) -> Protocol:
+    """Parse, validate (schema, then semantics) and return one profile."""
+    root = Path(root)
+    prof_rel = f"profiles/{profile}.yaml"
+    if not (root / prof_rel).is_file():
+        raise ProtocolError(str(root / prof_rel), "", "unknown protocol profile",
+                            f"available: {', '.join(available_profiles(root)) or 'none'}")
+    documents = {prof_rel: parse_file(root, prof_rel)}
+    for rel in SHARED_FILES:
+        documents[rel] = parse_file(root, rel)
+    selected = [("studies", s) for s in documents[prof_rel]["studies"]]
+    selected += [("claims", c) for c in documents[prof_rel]["claims"]]
+    for key, name in selected:
+        rel = f"{key}/{name}.yaml"
+        if not (root / rel).is_file():
+            index = documents[prof_rel][key].index(name)
+            kind = "study" if key == "studies" else "claim family"
+            raise ProtocolError(str(root / prof_rel), f"{key}[{index}]", f"unknown {kind}",
+                                f"'{name}': no file {root / rel}")
+        documents[rel] = parse_file(root, rel)
+    protocol = Protocol(profile, root, documents)
+    semantics.check(protocol)
+    return protocol

@@ -1,0 +1,109 @@
+"""Per-study run table (endpoints) and effects table, from session outputs.
+
+``analysis`` is imported inside the functions that use it, so that the many small
+spec jobs (``python -m pipeline spec``) do not pay for importing the statistics stack.
+"""
+
+from pathlib import Path
+from typing import Any
+
+import pandas as pd
+import pyarrow.parquet as pq
+
+from pipeline import layout, provenance
+from pipeline.errors import ProtocolError
+
+SORT_KEYS = ["condition", "session", "pair", "order"]
+EMPTY_EFFECTS_COLUMNS = ("id", "family", "status", "condition", "arm_a", "arm_b", "endpoint",
+                         "alternative")
+
+
+def endpoint_params(protocol) -> dict[str, Any]:
+    """``params`` of ``analysis.endpoints.run_endpoints``: endpoints.yaml + timebase_rtol."""
+    return {**protocol.endpoints, "timebase_rtol": protocol.analysis["timebase_rtol"]}
+
+
+def check_same_protocol(path: Path, protocol) -> dict[str, Any]:
+    """Refuse an input whose provenance names another protocol hash; return it."""
+    prov = provenance.read_provenance(path)
+    found = prov.get("protocol_sha256")
+    if found != protocol.sha256:
+        raise ProtocolError(str(path), "dart_s.provenance.protocol_sha256",
+                            "data collected under another protocol",
+                            f"{found} != frozen {protocol.sha256} (profile "
+                            f"{protocol.profile}); rerun the session")
+    return prov
+
+
+def failed_endpoints() -> dict[str, Any]:
+    """Endpoints of a run without a single trace row: every success endpoint false."""
+    from analysis.endpoints import ENDPOINT_COLUMNS
+
+    out: dict[str, Any] = dict.fromkeys(ENDPOINT_COLUMNS, float("nan"))
+    out.update(liftoff=False, first_contact_ok=False, post_touchdown_ok=False,
+               window_complete=False)
+    return out
+
+
+def _is_true(value: Any) -> bool:
+    """True for a true bool/1; false for false, 0, None and NaN."""
+    return value is not None and not pd.isna(value) and bool(value)
+
+
+def gate_flags(row: dict[str, Any]) -> dict[str, bool]:
+    """Per-run integrity flags the contrast gates use (SPEC §8)."""
+    return {"gate_timebase_ok": _is_true(row["timebase_ok"]),
+            "gate_window_complete": _is_true(row["window_complete"]),
+            "gate_hard_limit_ok": not _is_true(row["wheel_over_221_2"])}
+
+
+def run_table(protocol, study_id: str) -> tuple[pd.DataFrame, dict[str, Any]]:
+    """One row per run of the study: record, endpoints, gate flags; and the session seeds.
+
+    Where sim's run record and ``run_endpoints`` share a name (``takeoff_v_mps``,
+    ``first_contact_pitch_rad``, ...), the endpoint (computed from the trace) keeps the
+    name and the record's value is kept beside it as ``sim_<name>``.
+    """
+    from analysis.endpoints import run_endpoints
+
+    study = protocol.studies[study_id]
+    params = endpoint_params(protocol)
+    rows, seeds = [], {}
+    for condition, session in layout.sessions_of(study):
+        keys = {"study": study_id, "condition": condition, "session": session}
+        runs_path = Path(layout.SESSION_RUNS.format(**keys))
+        trace_path = Path(layout.SESSION_TRACE.format(**keys))
+        prov = check_same_protocol(runs_path, protocol)
+        check_same_protocol(trace_path, protocol)
+        seeds[f"{condition}/{session}"] = prov.get("seeds", {}).get("session_seed")
+        records = pq.read_table(runs_path).to_pandas()
+        traces = pq.read_table(trace_path).to_pandas()
+        by_run = {rid: t.drop(columns="run_id").reset_index(drop=True)
+                  for rid, t in traces.groupby("run_id", sort=False)}
+        for record in records.to_dict("records"):
+            trace = by_run.get(record["run_id"])
+            if trace is None or trace.empty:
+                endpoints = failed_endpoints()
+            else:
+                endpoints = run_endpoints(trace, record, params)
+            row = {**{(f"sim_{k}" if k in endpoints else k): v for k, v in record.items()},
+                   **endpoints}
+            rows.append({**row, **gate_flags(row)})
+    frame = pd.DataFrame(rows).sort_values(SORT_KEYS, kind="stable").reset_index(drop=True)
+    return frame, {"session_seeds": seeds, "endpoint_params": params}
+
+
+def effects_table(protocol, study_id: str, runs: pd.DataFrame) -> pd.DataFrame:
+    """``analysis.contrasts.contrast_table`` over the study's preregistered contrasts.
+
+    A study without contrasts (e.g. the descriptive static-authority study) gets an
+    effects table with the contrast-spec columns and no rows.
+    """
+    from analysis.contrasts import contrast_table
+
+    specs = protocol.contrasts(study_id)
+    if not specs:
+        return pd.DataFrame(columns=list(EMPTY_EFFECTS_COLUMNS))
+    boot = protocol.analysis["bootstrap"]
+    return contrast_table(runs, specs, alpha=protocol.analysis["alpha"],
+                          n_resamples=boot["n_resamples"], seed=boot["seed"])

@@ -1,0 +1,7 @@
+# What `make run` executes: a small but real preregistered subset covering every stage.
+profile: default
+description: >
+  Static authority on flat ground; natural vs static preset at 35 deg / 13 m/s
+  (first contact); DART vs static preset + DART at 35 deg / 13 m/s (post touchdown).
+studies: [static_authority, first_contact_35_13, post_touchdown_35_13]
+claims: [first_contact, post_touchdown]

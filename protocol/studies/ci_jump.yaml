@@ -1,0 +1,18 @@
+# CI: a small jump (20° face, 1 m rise) so the workflow tests exercise liftoff, first
+# contact, the time-base check and a contrast on real endpoints, in about a second a run.
+study: ci_jump
+description: small tabletop jump at 8 m/s, natural vs static preset, 2 sessions x 1 pair
+seed: 9002
+noise: standard
+sessions: 2
+pairs_per_session: 1
+timeout_s: 10.0
+physics_dt_s: 0.001
+conditions:
+  - id: a20_r1_v8
+    terrain: tabletop_20
+    terrain_overrides: {rise_m: 1.0, fillet_radius_m: 5.0, runup_m: 25.0, gap_m: 5.0}
+    entry_speed_mps: 8.0
+arms:
+  - {id: natural, controller: neutral}
+  - {id: preset, controller: static_nose_up}

@@ -1,0 +1,71 @@
+"""Design check: minimum attainable sign-flip p times the Holm family size."""
+
+import itertools
+
+import pytest
+
+from pipeline import design, protocol
+from pipeline.errors import ProtocolError
+
+from .conftest import edit_yaml
+
+
+@pytest.mark.parametrize("sessions", [2, 3, 5, 8])
+def test_min_p_is_the_exact_sign_flip_minimum(sessions):
+    """Enumerate all 2^S sign patterns for an all-positive effect vector."""
+    effects = [1.0] * sessions
+    total = sum(effects)
+    flips = list(itertools.product([1, -1], repeat=sessions))
+    two = sum(abs(sum(s * e for s, e in zip(f, effects, strict=True))) >= total for f in flips)
+    one = sum(sum(s * e for s, e in zip(f, effects, strict=True)) >= total for f in flips)
+    assert design.min_attainable_p(sessions, "two-sided") == two / 2**sessions
+    assert design.min_attainable_p(sessions, "greater") == one / 2**sessions
+    assert design.min_attainable_p(sessions, "less") == one / 2**sessions
+
+
+def _confirmatory_ci(protocol_dir, sessions, alternative, extra_contrasts=0):
+    edit_yaml(protocol_dir / "studies" / "ci_static.yaml", lambda d: d.update(sessions=sessions))
+
+    def change(doc):
+        first = doc["contrasts"][0]
+        first.update(status="confirmatory", alternative=alternative, gates="confirmatory")
+        for i in range(extra_contrasts):
+            doc["contrasts"].append({**first, "id": f"extra_{i}", "status": "descriptive"})
+    edit_yaml(protocol_dir / "claims" / "ci_static.yaml", change)
+    return protocol.load("ci", protocol_dir)
+
+
+def test_too_few_sessions_is_refused_with_the_number(protocol_dir):
+    proto = _confirmatory_ci(protocol_dir, sessions=5, alternative="two-sided")
+    with pytest.raises(ProtocolError) as info:
+        design.check(proto)
+    assert info.value.field == "contrasts[0]"
+    assert info.value.rule == "design cannot reach alpha"
+    assert "S = 5" in info.value.detail and "0.0625" in info.value.detail
+
+
+def test_family_size_multiplies_the_bound(protocol_dir):
+    proto = _confirmatory_ci(protocol_dir, sessions=6, alternative="two-sided")
+    assert design.check(proto)[0]["holm_bound"] == pytest.approx(2 / 64)
+
+
+def test_family_size_can_make_a_design_unreachable(protocol_dir):
+    proto = _confirmatory_ci(protocol_dir, sessions=6, alternative="two-sided",
+                             extra_contrasts=1)
+    with pytest.raises(ProtocolError, match=r"m = 2 gives 0\.0625"):
+        design.check(proto)
+
+
+def test_one_sided_halves_the_bound(protocol_dir):
+    proto = _confirmatory_ci(protocol_dir, sessions=5, alternative="greater")
+    assert design.check(proto)[0]["holm_bound"] == pytest.approx(1 / 32)
+
+
+def test_descriptive_contrasts_are_not_refused(protocol_dir):
+    rows = design.check(protocol.load("ci", protocol_dir))
+    assert rows[0]["reachable"] is False and rows[0]["status"] == "descriptive"
+
+
+def test_default_profile_design_passes(protocol_dir):
+    rows = design.check(protocol.load("default", protocol_dir))
+    assert all(r["reachable"] for r in rows if r["status"] == "confirmatory")

@@ -1,0 +1,178 @@
+"""Schema and semantic validation of protocol files: messages name file, field, rule."""
+
+import subprocess
+import sys
+
+import pytest
+
+from pipeline import protocol
+from pipeline.errors import ProtocolError
+
+from .conftest import REPO, edit_yaml
+
+
+@pytest.mark.parametrize("profile", ["ci", "default"])
+def test_repository_profiles_are_valid(profile):
+    proto = protocol.load(profile, REPO / "protocol")
+    assert len(proto.sha256) == 64
+    assert set(proto.studies) == set(proto.profile_doc["studies"])
+
+
+def _refused(protocol_dir, profile="ci"):
+    with pytest.raises(ProtocolError) as info:
+        protocol.load(profile, protocol_dir)
+    return info.value
+
+
+def _edit_study(protocol_dir, change, study="ci_static"):
+    edit_yaml(protocol_dir / "studies" / f"{study}.yaml", change)
+
+
+def test_missing_field_names_file_and_field(protocol_dir):
+    _edit_study(protocol_dir, lambda d: d.pop("sessions"))
+    err = _refused(protocol_dir)
+    assert err.file.endswith("studies/ci_static.yaml")
+    assert err.field == "sessions"
+    assert "required" in err.rule
+    assert "ci_static.yaml: field 'sessions'" in str(err)
+
+
+def test_wrong_type_names_nested_field(protocol_dir):
+    _edit_study(protocol_dir, lambda d: d["conditions"][0].update(entry_speed_mps="fast"))
+    err = _refused(protocol_dir)
+    assert err.field == "conditions[0].entry_speed_mps"
+    assert "type" in err.rule and "'fast'" in err.detail
+
+
+def test_wrong_type_of_count(protocol_dir):
+    _edit_study(protocol_dir, lambda d: d.update(sessions="two"))
+    err = _refused(protocol_dir)
+    assert (err.field, err.rule) == ("sessions", "schema rule 'type'")
+
+
+def test_misspelt_key_is_named(protocol_dir):
+    _edit_study(protocol_dir, lambda d: d.update(sesions=3))
+    err = _refused(protocol_dir)
+    assert err.field == "sesions" and "additionalProperties" in err.rule
+
+
+def test_unknown_study_in_profile(protocol_dir):
+    edit_yaml(protocol_dir / "profiles" / "ci.yaml", lambda d: d["studies"].append("nope"))
+    err = _refused(protocol_dir)
+    assert err.file.endswith("profiles/ci.yaml")
+    assert (err.field, err.rule) == ("studies[2]", "unknown study")
+
+
+def test_unknown_controller(protocol_dir):
+    _edit_study(protocol_dir, lambda d: d["arms"][1].update(controller="warp_drive"))
+    err = _refused(protocol_dir)
+    assert (err.field, err.rule) == ("arms[1].controller", "unknown controller")
+
+
+def test_controller_action_not_available(protocol_dir):
+    edit_yaml(protocol_dir / "controllers.yaml",
+              lambda d: d["controllers"]["neutral"].update(action="selector"))
+    err = _refused(protocol_dir)
+    assert err.file.endswith("controllers.yaml")
+    assert err.field == "controllers.neutral.action"
+
+
+def test_unknown_terrain_and_noise(protocol_dir):
+    _edit_study(protocol_dir, lambda d: d["conditions"][0].update(terrain="moon"))
+    assert _refused(protocol_dir).field == "conditions[0].terrain"
+
+
+def test_unknown_noise_model(protocol_dir):
+    _edit_study(protocol_dir, lambda d: d.update(noise="loud"))
+    err = _refused(protocol_dir)
+    assert (err.field, err.rule) == ("noise", "unknown noise model")
+
+
+@pytest.mark.parametrize("sessions", [1, 0, -3])
+def test_sessions_below_two(protocol_dir, sessions):
+    _edit_study(protocol_dir, lambda d: d.update(sessions=sessions))
+    err = _refused(protocol_dir)
+    assert err.field == "sessions" and ">= 2" in err.rule and str(sessions) in err.detail
+
+
+def test_repetitions_below_one(protocol_dir):
+    _edit_study(protocol_dir, lambda d: d.update(pairs_per_session=0))
+    err = _refused(protocol_dir)
+    assert err.field == "pairs_per_session" and ">= 1" in err.rule
+
+
+def test_duplicate_arm(protocol_dir):
+    _edit_study(protocol_dir, lambda d: d["arms"].append(dict(d["arms"][0])))
+    err = _refused(protocol_dir)
+    assert err.field == "arms[0].id" and err.rule == "duplicate id"
+
+
+def test_contrast_arm_not_in_study(protocol_dir):
+    edit_yaml(protocol_dir / "claims" / "ci_static.yaml",
+              lambda d: d["contrasts"][0].update(arm_a="dart"))
+    err = _refused(protocol_dir)
+    assert err.file.endswith("claims/ci_static.yaml")
+    assert (err.field, err.rule) == ("contrasts[0].arm_a", "unknown arm")
+
+
+def test_contrast_condition_not_in_study(protocol_dir):
+    edit_yaml(protocol_dir / "claims" / "ci_static.yaml",
+              lambda d: d["contrasts"][0].update(condition="a40_v13"))
+    assert _refused(protocol_dir).field == "contrasts[0].condition"
+
+
+def test_family_study_not_in_profile(protocol_dir):
+    edit_yaml(protocol_dir / "claims" / "ci_static.yaml",
+              lambda d: d.update(study="first_contact_35_13"))
+    err = _refused(protocol_dir)
+    assert (err.field, err.rule) == ("study", "unknown study")
+
+
+def test_unknown_endpoint(protocol_dir):
+    edit_yaml(protocol_dir / "claims" / "ci_static.yaml",
+              lambda d: d["contrasts"][0].update(endpoint="happiness"))
+    assert _refused(protocol_dir).field == "contrasts[0].endpoint"
+
+
+def test_bad_distribution(protocol_dir):
+    edit_yaml(protocol_dir / "noise.yaml",
+              lambda d: d["models"]["static"]["session"].update(
+                  friction_scale={"dist": "normal", "mean": 1.0}))
+    err = _refused(protocol_dir)
+    assert err.file.endswith("noise.yaml")
+    assert err.field.startswith("models.static.session.friction_scale")
+
+
+def test_study_id_must_match_file_name(protocol_dir):
+    _edit_study(protocol_dir, lambda d: d.update(study="other_name"))
+    err = _refused(protocol_dir)
+    assert err.field == "study" and "file name" in err.rule
+
+
+def test_unknown_profile(protocol_dir):
+    err = _refused(protocol_dir, profile="nonexistent")
+    assert "unknown protocol profile" in err.rule and "ci" in err.detail
+
+
+def test_cli_reports_file_and_field(protocol_dir, tmp_path):
+    _edit_study(protocol_dir, lambda d: d.update(pairs_per_session=0))
+    done = subprocess.run([sys.executable, "-m", "pipeline", "--protocol-dir", str(protocol_dir),
+                           "check", "--profile", "ci", "--out", str(tmp_path / "c.json")],
+                          cwd=REPO, capture_output=True, text=True)
+    assert done.returncode == 2
+    assert "studies/ci_static.yaml: field 'pairs_per_session'" in done.stderr
+    assert not (tmp_path / "c.json").exists()
+
+
+def test_terrain_override_is_checked_against_the_terrain_schema(protocol_dir):
+    edit_yaml(protocol_dir / "studies" / "ci_jump.yaml",
+              lambda d: d["conditions"][0]["terrain_overrides"].update(rise_m="high"))
+    err = _refused(protocol_dir)
+    assert err.file.endswith("studies/ci_jump.yaml")
+    assert err.field == "conditions[0].terrain_overrides" and "rise_m" in err.detail
+
+
+def test_vehicle_override_is_checked_against_the_vehicle_schema(protocol_dir):
+    _edit_study(protocol_dir, lambda d: d.update(vehicle_overrides={"mass": {"scale": "big"}}))
+    err = _refused(protocol_dir)
+    assert err.field == "vehicle_overrides" and "mass.scale" in err.detail

@@ -1,0 +1,65 @@
+"""Fixtures: a copy of the repository in a temp dir, and the Snakemake CLI on it."""
+
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pyarrow.parquet as pq
+import pytest
+
+REPO = Path(__file__).resolve().parents[2]
+COPIED = ("Snakefile", "workflow", "pipeline", "protocol", "sim", "analysis")
+SNAKEMAKE = [sys.executable, "-m", "snakemake"]
+CI = ["--workflow-profile", "workflow/profiles/default", "--cores", "2",
+      "--config", "protocol_profile=ci"]
+
+
+def make_workdir(target: Path) -> Path:
+    """Copy the workflow, packages and protocol (with its lock) into ``target``."""
+    target.mkdir(parents=True, exist_ok=True)
+    ignore = shutil.ignore_patterns("__pycache__", "*.pyc")
+    for name in COPIED:
+        source = REPO / name
+        if source.is_dir():
+            shutil.copytree(source, target / name, ignore=ignore)
+        else:
+            shutil.copy2(source, target / name)
+    return target
+
+
+def snakemake(workdir: Path, *args: str, check: bool = True) -> subprocess.CompletedProcess:
+    """Run the Snakemake CLI on the ci profile in ``workdir``."""
+    env = {**os.environ, "PYTHONDONTWRITEBYTECODE": "1"}
+    done = subprocess.run([*SNAKEMAKE, *CI, *args], cwd=workdir, capture_output=True,
+                          text=True, timeout=600, env=env)
+    if check and done.returncode != 0:
+        raise AssertionError(f"snakemake failed ({done.returncode}):\n{done.stdout}\n"
+                             f"{done.stderr}")
+    return done
+
+
+def parquet_files(workdir: Path) -> list[Path]:
+    """Every Parquet output under results/, sorted, relative to ``workdir``."""
+    return sorted(p.relative_to(workdir) for p in (workdir / "results").rglob("*.parquet"))
+
+
+def mtimes(workdir: Path) -> dict[Path, int]:
+    """Modification time (ns) of every file under results/ except logs."""
+    return {p.relative_to(workdir): p.stat().st_mtime_ns
+            for p in (workdir / "results").rglob("*")
+            if p.is_file() and "logs" not in p.parts}
+
+
+def read_tables(workdir: Path) -> dict[Path, object]:
+    """Every results/ Parquet file as a pyarrow Table (with its schema metadata)."""
+    return {p: pq.read_table(workdir / p) for p in parquet_files(workdir)}
+
+
+@pytest.fixture(scope="module")
+def ci_run(tmp_path_factory) -> Path:
+    """One complete `snakemake` run of the ci profile in a fresh copy (shared per module)."""
+    workdir = make_workdir(tmp_path_factory.mktemp("ci_run"))
+    snakemake(workdir)
+    return workdir

@@ -1,0 +1,180 @@
+"""The Snakemake workflow end to end on the ci protocol, through the CLI in a temp dir."""
+
+import json
+import os
+import re
+import shutil
+import signal
+import subprocess
+import sys
+from pathlib import Path
+
+import pyarrow.parquet as pq
+import pytest
+
+from pipeline import layout, protocol
+from pipeline.provenance import read_provenance
+
+from .conftest import CI, SNAKEMAKE, make_workdir, mtimes, parquet_files, read_tables, snakemake
+
+
+def _ci_hash(workdir):
+    lock = json.loads((workdir / "protocol" / "prereg.lock").read_text())
+    return lock["profiles"]["ci"]["protocol_sha256"]
+
+
+def _protocol(workdir):
+    return protocol.load("ci", workdir / "protocol")
+
+
+def _sessions(workdir):
+    """(study, condition, session) of every session of the ci profile."""
+    return [(study_id, c, s) for study_id, study in _protocol(workdir).studies.items()
+            for c, s in layout.sessions_of(study)]
+
+
+def _session_files(study, condition, session):
+    keys = {"study": study, "condition": condition, "session": session}
+    return [layout.SESSION_RUNS.format(**keys), layout.SESSION_TRACE.format(**keys)]
+
+
+def test_outputs_exist_and_carry_the_frozen_hash(ci_run):
+    sha = _ci_hash(ci_run)
+    studies = _protocol(ci_run).studies
+    expected = {p for key in _sessions(ci_run) for p in _session_files(*key)}
+    expected |= {template.format(study=s) for s in studies
+                 for template in (layout.STUDY_RUNS, layout.STUDY_EFFECTS)}
+    assert {str(p) for p in parquet_files(ci_run)} == expected
+    for path in parquet_files(ci_run):
+        prov = read_provenance(ci_run / path)
+        assert prov["protocol_sha256"] == sha, path
+        assert {"code_version", "packages", "protocol_profile"} <= set(prov), path
+    for study_id, study in studies.items():
+        runs = pq.read_table(ci_run / layout.STUDY_RUNS.format(study=study_id)).to_pandas()
+        assert len(runs) == (len(study["conditions"]) * study["sessions"]
+                             * study["pairs_per_session"] * len(study["arms"]))
+        assert {"liftoff", "post_touchdown_ok", "timebase_ok", "gate_timebase_ok", "order",
+                "nuisance_friction_scale"} <= set(runs.columns)
+    jump = pq.read_table(ci_run / layout.STUDY_RUNS.format(study="ci_jump")).to_pandas()
+    assert jump["liftoff"].all() and jump["timebase_ok"].all()
+    effects = pq.read_table(ci_run / layout.STUDY_EFFECTS.format(study="ci_jump")).to_pandas()
+    assert list(effects["id"]) == ["ci_takeoff_pitch_preset_vs_natural",
+                                   "ci_first_contact_ok_preset_vs_natural"]
+    report = (ci_run / layout.REPORT).read_text()
+    assert sha in report and "ci_takeoff_pitch_preset_vs_natural" in report
+
+
+def test_traces_form_a_hive_partitioned_dataset(ci_run):
+    import pyarrow.dataset as ds
+
+    dataset = ds.dataset(ci_run / "results" / "traces", format="parquet", partitioning="hive")
+    frame = dataset.to_table(columns=["run_id", "study", "condition", "session"]).to_pandas()
+    assert set(frame["study"]) == {"ci_static", "ci_jump"}
+    assert (frame["run_id"].str.split("/").str[0] == frame["study"]).all()
+    assert frame.groupby("run_id")["session"].nunique().max() == 1
+
+
+def test_second_run_does_nothing(ci_run):
+    before = mtimes(ci_run)
+    dry = snakemake(ci_run, "-n")
+    assert "Nothing to be done" in dry.stdout + dry.stderr
+    snakemake(ci_run)
+    assert mtimes(ci_run) == before
+
+
+def test_removed_session_is_redone_alone(ci_run):
+    tables = read_tables(ci_run)
+    key = _sessions(ci_run)[0]
+    removed = _session_files(*key)
+    for path in [*removed, layout.STUDY_RUNS.format(study=key[0]),
+                 layout.STUDY_EFFECTS.format(study=key[0]), layout.REPORT]:
+        (ci_run / path).unlink()
+    before = mtimes(ci_run)
+    assert any("session=2" in str(p) for p in before)
+    snakemake(ci_run)
+    after = mtimes(ci_run)
+    assert {p for p in before if after[p] != before[p]} == set()
+    assert all(Path(p) in after for p in removed)
+    assert read_tables(ci_run) == tables
+
+
+def test_two_clean_runs_give_identical_tables(ci_run, tmp_path):
+    other = make_workdir(tmp_path / "second")
+    snakemake(other)
+    first, second = read_tables(ci_run), read_tables(other)
+    assert first.keys() == second.keys()
+    for path, table in first.items():
+        assert table.equals(second[path], check_metadata=True), path
+
+
+@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGKILL], ids=["interrupt", "kill"])
+def test_killed_run_resumes_with_only_unfinished_sessions(ci_run, tmp_path, sig):
+    """Ctrl-C, or a hard kill followed by `--unlock`: only unfinished sessions rerun."""
+    workdir = make_workdir(tmp_path / "killed")
+    records = [workdir / _session_files(*key)[0] for key in _sessions(workdir)]
+    process = subprocess.Popen([*SNAKEMAKE, *CI[:2], "--cores", "1", *CI[4:]], cwd=workdir,
+                               stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
+                               start_new_session=True)
+    for line in process.stderr:  # kill right after Snakemake registers the first session
+        if line.startswith("Finished jobid") and "(Rule: session)" in line:
+            break
+    os.killpg(process.pid, sig)
+    process.communicate(timeout=120)
+    finished = {p: p.stat().st_mtime_ns for p in records if p.exists()}
+    assert 0 < len(finished) < len(records), "the kill must fall between sessions"
+    assert not (workdir / layout.REPORT).exists()
+    if sig == signal.SIGKILL:
+        snakemake(workdir, "--unlock")
+    snakemake(workdir)
+    assert {p: p.stat().st_mtime_ns for p in finished} == finished
+    assert all(p.exists() for p in records)
+    assert read_tables(workdir) == read_tables(ci_run)
+
+
+def test_protocol_edited_after_freeze_is_refused(tmp_path):
+    workdir = make_workdir(tmp_path / "edited")
+    path = workdir / "protocol" / "studies" / "ci_static.yaml"
+    path.write_text(path.read_text().replace("timeout_s: 1.5", "timeout_s: 2.5"))
+    done = snakemake(workdir, "-n", check=False)
+    output = done.stdout + done.stderr
+    assert done.returncode != 0
+    assert "protocol differs from the frozen one" in output
+    assert "modified: studies/ci_static.yaml" in output
+    assert not (workdir / "results").exists()
+
+
+def test_comment_only_edit_is_accepted(tmp_path):
+    workdir = make_workdir(tmp_path / "comment")
+    path = workdir / "protocol" / "studies" / "ci_static.yaml"
+    path.write_text("# reviewed, no change\n" + path.read_text())
+    assert "protocol refused" not in snakemake(workdir, "-n").stderr
+
+
+def test_lint_leaves_only_documented_lints(tmp_path):
+    """The only lint left is the conda/container one (docs/pipeline.md explains why)."""
+    workdir = make_workdir(tmp_path / "lint")
+    done = snakemake(workdir, "--lint", check=False)
+    output = done.stdout + done.stderr
+    titles = set(re.findall(r"^    \* (.+?):?$", output, flags=re.MULTILINE))
+    assert "Lints for rule" in output
+    assert titles == {"Specify a conda environment or container for each rule."}, titles
+
+
+def test_refreeze_reruns_everything_and_is_reported_as_deviation(ci_run, tmp_path):
+    workdir = make_workdir(tmp_path / "refrozen")
+    shutil.copytree(ci_run / "results", workdir / "results")
+    path = workdir / "protocol" / "studies" / "ci_jump.yaml"
+    path.write_text(path.read_text().replace("seed: 9002", "seed: 9003"))
+    subprocess.run([sys.executable, "-m", "pipeline", "freeze", "--reason", "new jump seed"],
+                   cwd=workdir, check=True, capture_output=True)
+    before = mtimes(workdir)
+    snakemake(workdir)
+    after = mtimes(workdir)
+    assert [p for p in before if "traces" in p.parts and after[p] == before[p]] == []
+    new_sha = _ci_hash(workdir)
+    assert new_sha != _ci_hash(ci_run)
+    for path in parquet_files(workdir):
+        assert read_provenance(workdir / path)["protocol_sha256"] == new_sha
+    report = (workdir / layout.REPORT).read_text()
+    deviations = report.split("## Deviations")[1].split("## Design")[0]
+    assert "new jump seed" in deviations and "modified: studies/ci_jump.yaml" in deviations

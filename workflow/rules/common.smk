@@ -1,0 +1,44 @@
+"""Helpers shared by the rules: interpreter, profile, paths, logs, input functions."""
+
+import math
+import shlex
+import sys
+from pathlib import Path
+
+from pipeline import layout
+
+# Jobs run with the Python of the environment running Snakemake (the venv of `make run`),
+# named by its prefix so that `snakemake`, `python -m snakemake` and `.venv/bin/python3`
+# give the same params (and no spurious params-triggered rerun).
+_PREFIX_PYTHON = Path(sys.prefix) / "bin" / "python"
+PYTHON = shlex.quote(str(_PREFIX_PYTHON if _PREFIX_PYTHON.exists() else sys.executable))
+PROFILE = config["protocol_profile"]
+CHECK = layout.CHECK.format(profile=PROFILE)
+ID_PATTERN = "[a-z][a-z0-9_]*"
+
+
+def log_file(stage, name):
+    """Log path of one job: results/logs/<stage>/<name>.log."""
+    return f"{layout.LOGS}/{stage}/{name}.log"
+
+
+def session_log(stage):
+    """Log path template of a per-session job."""
+    return log_file(stage, "study={study}/condition={condition}/session={session}")
+
+
+def study_inputs(template):
+    """Input function: ``template`` filled for every session of the wildcard's study."""
+
+    def inputs(wildcards):
+        study = PROTOCOL.studies[wildcards.study]
+        return layout.session_paths(template, wildcards.study, study)
+
+    return inputs
+
+
+def session_runtime_min(wildcards):
+    """Slurm runtime bound of a session: 0.2 s wall per simulated second, plus 2 min."""
+    study = PROTOCOL.studies[wildcards.study]
+    runs = study["pairs_per_session"] * len(study["arms"])
+    return 2 + math.ceil(runs * study["timeout_s"] * 0.2 / 60)

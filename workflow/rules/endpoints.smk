@@ -1,0 +1,22 @@
+"""Endpoints: the per-study run table (records + analysis.endpoints + gate flags)."""
+
+
+rule run_table:
+    input:
+        CHECK,
+        runs=study_inputs(layout.SESSION_RUNS),
+        traces=study_inputs(layout.SESSION_TRACE),
+    output:
+        layout.STUDY_RUNS,
+    params:
+        python=PYTHON,
+        profile=PROFILE,
+    log:
+        log_file("runs", "{study}"),
+    threads: 1
+    resources:
+        mem_mb=2000,
+        runtime=10,
+    shell:
+        "{params.python} -m pipeline runs --profile {params.profile} --study {wildcards.study}"
+        " --out {output} > {log} 2>&1"

@@ -1,0 +1,39 @@
+"""Sessions: one session spec and one fresh `python -m sim` process per session."""
+
+
+rule session_spec:
+    input:
+        CHECK,
+    output:
+        layout.SPEC,
+    params:
+        python=PYTHON,
+        profile=PROFILE,
+    log:
+        session_log("spec"),
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=2,
+    shell:
+        "{params.python} -m pipeline spec --profile {params.profile} --study {wildcards.study}"
+        " --condition {wildcards.condition} --session {wildcards.session}"
+        " --out {output} > {log} 2>&1"
+
+
+rule session:
+    input:
+        layout.SPEC,
+    output:
+        runs=layout.SESSION_RUNS,
+        trace=layout.SESSION_TRACE,
+    params:
+        python=PYTHON,
+    log:
+        session_log("session"),
+    threads: 1
+    resources:
+        mem_mb=1500,
+        runtime=session_runtime_min,
+    shell:
+        "{params.python} -m sim {input} --runs {output.runs} --trace {output.trace} > {log} 2>&1"

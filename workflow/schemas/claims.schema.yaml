@@ -1,0 +1,41 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+title: claim family (protocol/claims/<family>.yaml)
+description: >
+  A family of contrasts within one study; Holm is applied within the family.
+  Each contrast becomes a contrast spec of docs/interfaces.md section 5.
+type: object
+additionalProperties: false
+required: [family, description, study, contrasts]
+$defs:
+  id: {type: string, pattern: "^[a-z][a-z0-9_]*$", maxLength: 64}
+properties:
+  family: {$ref: "#/$defs/id", description: equals the file name}
+  description: {type: string, minLength: 1}
+  study: {$ref: "#/$defs/id"}
+  contrasts:
+    type: array
+    minItems: 1
+    items:
+      type: object
+      additionalProperties: false
+      required: [id, status, condition, arm_a, arm_b, endpoint, alternative, gates]
+      properties:
+        id: {$ref: "#/$defs/id"}
+        status: {enum: [confirmatory, descriptive]}
+        condition: {$ref: "#/$defs/id"}
+        arm_a: {$ref: "#/$defs/id"}
+        arm_b: {$ref: "#/$defs/id"}
+        endpoint:
+          description: a run-table column (docs/interfaces.md section 4)
+          enum: [liftoff, first_contact_ok, post_touchdown_ok, window_complete, tumble,
+                 first_contact_pitch_rad, first_contact_roll_rad, first_contact_t_s,
+                 flight_time_s, takeoff_v_mps, takeoff_pitch_rad, takeoff_pitch_rate_radps,
+                 takeoff_wheel_speed_mean_radps, takeoff_wheel_speed_radps_fl,
+                 takeoff_wheel_speed_radps_fr, takeoff_wheel_speed_radps_rl,
+                 takeoff_wheel_speed_radps_rr, peak_decel_g, peak_decel_cfc10_g,
+                 max_abs_wheel_speed_radps, liftoff_window_s, max_abs_roll_post_rad,
+                 entry_speed_mps]
+        alternative: {enum: [two-sided, greater, less]}
+        gates:
+          description: a gate set in protocol/gates.yaml
+          $ref: "#/$defs/id"

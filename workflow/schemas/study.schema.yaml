@@ -1,0 +1,57 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+title: study (protocol/studies/<id>.yaml)
+description: >
+  One study: conditions x arms, run in S sessions of R paired repetitions. Every arm
+  runs once in every paired repetition, in a seeded random order.
+type: object
+additionalProperties: false
+required: [study, description, seed, noise, sessions, pairs_per_session, timeout_s,
+           physics_dt_s, conditions, arms]
+$defs:
+  id: {type: string, pattern: "^[a-z][a-z0-9_]*$", maxLength: 48}
+properties:
+  study:
+    allOf:
+      - $ref: "#/$defs/id"
+      - not: {enum: [traces, sessions, specs, logs, protocol, report]}
+    description: equals the file name; not a name reserved by results/
+  description: {type: string, minLength: 1}
+  seed:
+    type: integer
+    minimum: 0
+    description: study seed, first word of every session's SeedSequence entropy
+  noise: {$ref: "#/$defs/id", description: a model in protocol/noise.yaml}
+  sessions: {type: integer, description: S, independent sessions per condition}
+  pairs_per_session: {type: integer, description: R, paired repetitions per session}
+  timeout_s: {type: number, exclusiveMinimum: 0}
+  physics_dt_s: {type: number, exclusiveMinimum: 0, maximum: 0.001}
+  vehicle_overrides:
+    type: object
+    description: deep-merged over protocol/vehicle.yaml for every run of the study
+  conditions:
+    type: array
+    minItems: 1
+    items:
+      type: object
+      additionalProperties: false
+      required: [id, terrain, entry_speed_mps]
+      properties:
+        id: {$ref: "#/$defs/id"}
+        terrain: {$ref: "#/$defs/id", description: a profile in protocol/terrain.yaml}
+        terrain_overrides:
+          type: object
+          description: fields replaced in the named terrain profile (angle_deg, rise_m, ...)
+        entry_speed_mps: {type: number, minimum: 0, maximum: 25}
+  arms:
+    type: array
+    minItems: 1
+    items:
+      type: object
+      additionalProperties: false
+      required: [id, controller]
+      properties:
+        id: {$ref: "#/$defs/id"}
+        controller: {$ref: "#/$defs/id", description: a controller in protocol/controllers.yaml}
+        params:
+          type: object
+          description: controller parameters merged over the named controller's params
