@@ -5,6 +5,8 @@ controller names, every event); ``TRACE.parquet`` concatenates the traces behind
 ``run_id`` column.  Both carry the session's provenance, extended with the pybullet and
 numpy versions and the session seed, as JSON under the Arrow schema metadata key
 ``dart_s.provenance``.  Files are written to a temporary name and renamed.
+``decision_row`` / ``decision_table`` extract the DART-S decisions (one row per selector
+request) from run records.
 """
 
 from __future__ import annotations
@@ -21,10 +23,12 @@ import pandas as pd
 import pyarrow as pa
 import pyarrow.parquet as pq
 
+from sim.control.latch import GROUND_ACTIONS
 from sim.run import Run
 from sim.spec import RunSpec
 
 PROVENANCE_KEY = b"dart_s.provenance"
+SELECTOR_PREFIX = GROUND_ACTIONS["selector"].record_prefix
 
 
 def run_record(run: Run, spec: RunSpec) -> dict:
@@ -35,6 +39,27 @@ def run_record(run: Run, spec: RunSpec) -> dict:
                controller_airborne=spec.airborne, controller_speed_gate=spec.speed_gate)
     row.update(run.events)
     return row
+
+
+def decision_row(record: Mapping) -> dict | None:
+    """One row of decisions.parquet from a run record or ``Run.events`` (docs/selector.md
+    §6): ``run_id`` (if present) and every ``selector_<key>`` item as ``<key>``
+    (the decision record, then ``realized_*``); None for a run without a selector request
+    (a fixed action, or a speed-gate refusal before the selector was asked)."""
+    action = record.get(f"{SELECTOR_PREFIX}action")
+    if not isinstance(action, str):
+        return None
+    row = {"run_id": record["run_id"]} if "run_id" in record else {}
+    row.update({k[len(SELECTOR_PREFIX):]: v for k, v in record.items()
+                if k.startswith(SELECTOR_PREFIX)})
+    return row
+
+
+def decision_table(runs: pd.DataFrame) -> pd.DataFrame:
+    """decisions.parquet: one row per selector request in a run table (empty if none)."""
+    rows = [r for r in (decision_row(rec) for rec in runs.to_dict(orient="records"))
+            if r is not None]
+    return pd.DataFrame(rows)
 
 
 def provenance(session: Mapping) -> dict:

@@ -9,7 +9,8 @@ Phases: P0 ground approach, P1 airborne, P2 landing window, STOP refusal standst
   d_margin) of the lip (on flat: at t = 0) the speed gate (if on) decides and
   ``sim.control.latch.choose_ground_action`` picks the ground action, once.
 - Liftoff: after the COM reaches the fillet, no wheel in contact for ``liftoff_steps``
-  control steps; the takeoff state is the last step with a wheel in contact.  Apex: first
+  control steps; the takeoff state is the last step with a wheel in contact (and feeds
+  ``sim.control.latch.liftoff_events``: the selector's realized audit).  Apex: first
   P1 step with mass-averaged v_z ≤ 0.  First contact: first step from the apex on with a
   wheel or the chassis touching.  The run ends ``post_contact_window_s`` after first
   contact, ``stop_hold_s`` after a refusal standstill, or at the timeout (a normal end on
@@ -30,7 +31,13 @@ import pandas as pd
 from sim.control.approach import SpeedController, distribute, latch_distance
 from sim.control.dart import dart_torque, remaining_flight_time, spin_guard
 from sim.control.gate import speed_gate
-from sim.control.latch import LatchState, choose_ground_action
+from sim.control.latch import (
+    LatchState,
+    MeasuredTakeoff,
+    choose_ground_action,
+    latch_events,
+    liftoff_events,
+)
 from sim.control.presets import ElementSchedule
 from sim.spec import CONTROL_DT_S, RunSpec
 from sim.telemetry import Trace, new_events
@@ -89,12 +96,13 @@ class _Loop:
     def _latch(self, t: float, s: State, v: float, d_lip: float, d_latch: float) -> None:
         spec, ap, ev, ter = self.spec, self.veh.approach, self.events, self.ter
         ev.update(latch_t_s=t, latch_x_m=s.pos[0], d_latch_m=d_latch, entry_speed_mps=v)
+        planned = v
         if spec.speed_gate:
             runway = ter.fillet_start_x - s.pos[0]
             gate = speed_gate(spec.params["gate_table"], v, runway, ap["a_brake_shape_mps2"])
             ev["gate_decision"] = gate.decision
             if gate.decision == "reshape":
-                ev["gate_target_mps"] = gate.target_mps
+                ev["gate_target_mps"] = planned = gate.target_mps
                 self.speed.brake(t, v, gate.target_mps, ap["a_brake_shape_mps2"])
             elif gate.decision == "refuse":
                 ev["gate_target_mps"] = 0.0
@@ -103,7 +111,7 @@ class _Loop:
                 ev["action_executed"] = "refuse"
                 return
         latch = LatchState(
-            t_s=t, x_m=s.pos[0], speed_mps=v, pitch_rad=s.pitch,
+            t_s=t, x_m=s.pos[0], speed_mps=v, planned_speed_mps=planned, pitch_rad=s.pitch,
             pitch_rate_radps=s.pitch_rate, wheel_speed_radps=s.wheel_speed,
             d_lip_m=d_lip, d_latch_m=d_latch, profile=ter.profile,
             angle_deg=math.degrees(ter.angle), rise_m=ter.rise, lip_radius_m=ter.lip_radius,
@@ -112,8 +120,7 @@ class _Loop:
         self.action = choose_ground_action(spec.action, latch, spec.params)
         self.schedule = ElementSchedule(self.action)
         ev["action_executed"] = self.action.name
-        for key, value in self.action.record.items():
-            ev[f"action_{key}"] = value
+        ev.update(latch_events(spec.action, spec.params, self.action))
 
     def _liftoff(self, k: int) -> None:
         n = int(self.veh.run["liftoff_steps"])
@@ -125,6 +132,10 @@ class _Loop:
                   takeoff_pitch_rate_radps=take.pitch_rate)
         for i, c in enumerate(CORNERS):
             ev[f"takeoff_wheel_speed_radps_{c}"] = take.wheel_speed[i]
+        if self.action is not None:
+            ev.update(liftoff_events(self.spec.action, self.spec.params, self.action,
+                                     MeasuredTakeoff(take.pitch, take.pitch_rate,
+                                                     tuple(take.wheel_speed))))
         for row in range(k - n + 1, k):
             self.trace.set_phase(row, "P1")
         self.phase = "P1"

@@ -2,6 +2,9 @@
 
 ``parse_run_spec`` turns the JSON mapping into a ``RunSpec`` or raises ``ValueError``
 naming the field path (``controller.action``, ``terrain.rise_m``, ...) and the rule.
+With ``controller.action: selector``, ``controller.params.selector`` (its embedded CalMap,
+outcome and baseline tables included) becomes a ``latch.SelectorConfig``
+(docs/selector.md §6).
 """
 
 from __future__ import annotations
@@ -10,9 +13,18 @@ import math
 from collections.abc import Mapping
 from dataclasses import dataclass
 
-from sim.control.latch import GROUND_ACTIONS
+import pandas as pd
+
+from sim.control import baseline as baseline_table
+from sim.control import calmap as calmap_table
+from sim.control import outcome as outcome_table
+from sim.control.baseline import BaselineParams, BaselineTable
+from sim.control.calmap import CalMap, CalMapParams, SupportScales
+from sim.control.latch import GROUND_ACTIONS, SELECTOR_ACTIONS, SelectorConfig
+from sim.control.outcome import OutcomeParams, OutcomeRule, OutcomeTable
+from sim.control.selector import VARIANTS, SelectorParams
 from sim.terrain import PROFILES, Terrain, build_terrain, face_rise_m, load_mesh_defaults
-from sim.vehicle import Vehicle, load_vehicle
+from sim.vehicle import GRAVITY_MPS2, Vehicle, load_vehicle
 
 AIRBORNE = ("none", "dart", "dart_unguarded")
 NUISANCE_DEFAULTS = {"friction_scale": 1.0, "damper_scale": 1.0, "mass_offset_kg": 0.0,
@@ -23,6 +35,31 @@ TOP_KEYS = {"run_id", "meta", "terrain", "entry_speed_mps", "controller", "vehic
 TERRAIN_KEYS = {"profile", "angle_deg", "rise_m", "fillet_radius_m", "lip_radius_m",
                 "lip_arc_m", "runup_m", "gap_m", "washboard", "facet_deg", "width_m"}
 CONTROL_DT_S = 0.01
+SELECTOR_REQUIRED = ("variant", "profile_class", "delta_angle_deg", "delta_speed_mps",
+                     "n_min_mps2", "calmap", "outcome", "baseline")
+SELECTOR_OPTIONAL = ("candidates", "forced_action", "theta_half_deg", "omega_half_degps",
+                     "angle_estimate_offset_deg", "speed_estimate_offset_mps", "support",
+                     "baseline_support")
+SUPPORT_KEYS = ("angle_scale_deg", "speed_scale_mps", "idw_power", "calmap_radius",
+                "outcome_radius")
+BASELINE_SUPPORT_KEYS = ("angle_tol_deg", "speed_tol_mps")
+
+
+def _field_kind(column: str) -> str:
+    """Type of an embedded table column: ``str`` keys, ``count`` (integer ≥ 0), ``bool``,
+    otherwise a finite ``num``."""
+    if column in ("profile_class", "action"):
+        return "str"
+    if column in ("n_pairs", "n_runs", "k_preset", "n_preset", "k_dart", "n_dart",
+                  "rule_min_success_difference"):
+        return "count"
+    return "bool" if column == "eligible" else "num"
+
+
+TABLE_FIELDS = {"calmap": calmap_table.TABLE_COLUMNS, "outcome": outcome_table.TABLE_COLUMNS,
+                "baseline": baseline_table.TABLE_COLUMNS}
+"""Embedded tables under controller.params.selector: one mapping per row with exactly
+these keys (the rows of calmap.parquet, outcome.parquet, baseline.parquet)."""
 
 
 @dataclass(frozen=True)
@@ -130,7 +167,137 @@ def _gate_table(table, where: str) -> list[dict]:
     return rows
 
 
-def _params(raw: Mapping, action: str, speed_gate: bool, defaults: Mapping) -> dict:
+def _table(value, where: str, columns: tuple[str, ...]) -> pd.DataFrame:
+    """An embedded table: a non-empty list of rows, each with exactly ``columns``."""
+    if not isinstance(value, list) or not value:
+        raise ValueError(f"{where}: must be a non-empty list of rows")
+    rows = []
+    for i, row in enumerate(value):
+        at = f"{where}[{i}]"
+        row = _mapping(row, at)
+        _unknown(row, columns, at)
+        for col in columns:
+            kind, x = _field_kind(col), row.get(col)
+            if col not in row:
+                raise ValueError(f"{at}.{col}: required")
+            if kind == "str" and (not isinstance(x, str) or not x):
+                raise ValueError(f"{at}.{col}: must be a non-empty string, got {x!r}")
+            if kind == "bool" and not isinstance(x, bool):
+                raise ValueError(f"{at}.{col}: must be true or false, got {x!r}")
+            if kind == "count" and (isinstance(x, bool) or not isinstance(x, int) or x < 0):
+                raise ValueError(f"{at}.{col}: must be an integer >= 0, got {x!r}")
+            if kind == "num":
+                _num(x, f"{at}.{col}")
+        rows.append(dict(row))
+    return pd.DataFrame(rows, columns=list(columns))
+
+
+def _radius(value, where: str, default: Mapping[str, float]) -> dict[str, float]:
+    if value is None:
+        return dict(default)
+    value = _mapping(value, where)
+    return {str(k): _num(r, f"{where}.{k}", lo=0.0) for k, r in value.items()}
+
+
+def _built(where: str, build):
+    """Build a table object; its own consistency errors name the field."""
+    try:
+        return build()
+    except ValueError as exc:
+        raise ValueError(f"{where}: {exc}") from None
+
+
+def _selector(raw, vehicle: Vehicle, where: str) -> SelectorConfig:
+    """``controller.params.selector`` → SelectorConfig (docs/selector.md §6)."""
+    raw = _mapping(raw, where)
+    _unknown(raw, (*SELECTOR_REQUIRED, *SELECTOR_OPTIONAL), where)
+    for key in SELECTOR_REQUIRED:
+        if key not in raw:
+            raise ValueError(f"{where}.{key}: required")
+    variant = raw["variant"]
+    if variant not in VARIANTS:
+        raise ValueError(f"{where}.variant: must be one of {VARIANTS}, got {variant!r}")
+    cls = raw["profile_class"]
+    if not isinstance(cls, str) or not cls:
+        raise ValueError(f"{where}.profile_class: must be a non-empty string, got {cls!r}")
+    candidates = raw.get("candidates", list(SELECTOR_ACTIONS))
+    if (not isinstance(candidates, list) or not candidates
+            or len(set(candidates)) != len(candidates)
+            or not set(candidates) <= set(SELECTOR_ACTIONS)):
+        raise ValueError(f"{where}.candidates: must be distinct ids from {SELECTOR_ACTIONS}, "
+                         f"got {candidates!r}")
+    forced = raw.get("forced_action", "static")
+    if forced not in SELECTOR_ACTIONS:
+        raise ValueError(f"{where}.forced_action: must be one of {SELECTOR_ACTIONS}, "
+                         f"got {forced!r}")
+    params = SelectorParams(
+        variant=variant, candidates=tuple(candidates), forced_action=forced,
+        n_min=_num(raw["n_min_mps2"], f"{where}.n_min_mps2"),
+        gravity=GRAVITY_MPS2,
+        theta_half=math.radians(_num(raw.get("theta_half_deg", 35.0),
+                                     f"{where}.theta_half_deg", lo=0.0)),
+        omega_half=math.radians(_num(raw.get("omega_half_degps", 25.0),
+                                     f"{where}.omega_half_degps", lo=0.0)),
+        a_theta=4.0 * vehicle.airborne_torque_max / vehicle.pitch_inertia,
+        wheel_inertia=vehicle.wheel_spin_inertia, pitch_inertia=vehicle.pitch_inertia,
+        dt=CONTROL_DT_S)
+
+    sup = _mapping(raw.get("support") or {}, f"{where}.support")
+    _unknown(sup, SUPPORT_KEYS, f"{where}.support")
+    defaults = CalMapParams()
+    scales = SupportScales(
+        _num(sup.get("angle_scale_deg", defaults.scales.angle_deg),
+             f"{where}.support.angle_scale_deg", lo=0.0, lo_open=True),
+        _num(sup.get("speed_scale_mps", defaults.scales.speed_mps),
+             f"{where}.support.speed_scale_mps", lo=0.0, lo_open=True))
+    calmap_params = CalMapParams(
+        scales=scales,
+        radius=_radius(sup.get("calmap_radius"), f"{where}.support.calmap_radius",
+                       defaults.radius),
+        power=_num(sup.get("idw_power", defaults.power), f"{where}.support.idw_power",
+                   lo=0.0, lo_open=True))
+    calmap = _built(f"{where}.calmap", lambda: CalMap.from_frame(
+        _table(raw["calmap"], f"{where}.calmap", TABLE_FIELDS["calmap"]), calmap_params))
+
+    outcome_rows = _table(raw["outcome"], f"{where}.outcome", TABLE_FIELDS["outcome"])
+    rules = outcome_rows[["rule_min_success_difference", "rule_min_preset_rate"]]
+    if len(rules.drop_duplicates()) != 1:
+        raise ValueError(f"{where}.outcome: every row must carry the same rule")
+    rule = OutcomeRule(int(rules.iloc[0, 0]), float(rules.iloc[0, 1]))
+    outcome_params = OutcomeParams(
+        scales=scales, rule=rule,
+        radius=_radius(sup.get("outcome_radius"), f"{where}.support.outcome_radius",
+                       OutcomeParams().radius))
+    outcome = _built(f"{where}.outcome",
+                     lambda: OutcomeTable.from_frame(outcome_rows, outcome_params))
+    stored = outcome_rows["eligible"].to_numpy(dtype=bool)
+    if (stored != outcome.to_frame()["eligible"].to_numpy(dtype=bool)).any():
+        raise ValueError(f"{where}.outcome: 'eligible' disagrees with the stored rule")
+
+    bsup = _mapping(raw.get("baseline_support") or {}, f"{where}.baseline_support")
+    _unknown(bsup, BASELINE_SUPPORT_KEYS, f"{where}.baseline_support")
+    bdef = BaselineParams()
+    baseline_params = BaselineParams(
+        _num(bsup.get("angle_tol_deg", bdef.angle_tol_deg),
+             f"{where}.baseline_support.angle_tol_deg", lo=0.0),
+        _num(bsup.get("speed_tol_mps", bdef.speed_tol_mps),
+             f"{where}.baseline_support.speed_tol_mps", lo=0.0))
+    baseline = _built(f"{where}.baseline", lambda: BaselineTable(
+        _table(raw["baseline"], f"{where}.baseline", TABLE_FIELDS["baseline"]),
+        baseline_params))
+    return SelectorConfig(
+        params=params, profile_class=cls,
+        angle_err_deg=_num(raw["delta_angle_deg"], f"{where}.delta_angle_deg", lo=0.0),
+        speed_err_mps=_num(raw["delta_speed_mps"], f"{where}.delta_speed_mps", lo=0.0),
+        calmap=calmap, outcome=outcome, baseline=baseline,
+        angle_offset_deg=_num(raw.get("angle_estimate_offset_deg", 0.0),
+                              f"{where}.angle_estimate_offset_deg"),
+        speed_offset_mps=_num(raw.get("speed_estimate_offset_mps", 0.0),
+                              f"{where}.speed_estimate_offset_mps"))
+
+
+def _params(raw: Mapping, action: str, speed_gate: bool, defaults: Mapping,
+            vehicle: Vehicle) -> dict:
     where = "controller.params"
     extra = GROUND_ACTIONS[action].param_keys
     _unknown(raw, set(defaults) | extra, where)
@@ -152,6 +319,10 @@ def _params(raw: Mapping, action: str, speed_gate: bool, defaults: Mapping) -> d
         p["gate_table"] = _gate_table(p["gate_table"], f"{where}.gate_table")
     elif speed_gate:
         raise ValueError(f"{where}.gate_table: required when controller.speed_gate is true")
+    if action == "selector":
+        if "selector" not in raw:
+            raise ValueError(f"{where}.selector: required when controller.action is selector")
+        p["selector"] = _selector(raw["selector"], vehicle, f"{where}.selector")
     return p
 
 
@@ -201,8 +372,11 @@ def parse_run_spec(spec: Mapping, session_nuisance: Mapping | None = None) -> Ru
         raise ValueError("controller.speed_gate: must be true or false")
     if speed_gate and terrain.lip_x is None:
         raise ValueError("controller.speed_gate: needs a ramp profile (no lip on flat)")
+    if action == "selector" and airborne not in ("dart", "dart_unguarded"):
+        raise ValueError("controller.airborne: the selector needs the DART airborne law "
+                         f"(its abstain branch is neutral + DART), got {airborne!r}")
     params = _params(_mapping(ctrl.get("params") or {}, "controller.params"), action,
-                     speed_gate, vehicle.controller_defaults)
+                     speed_gate, vehicle.controller_defaults, vehicle)
 
     timeout = _num(spec.get("timeout_s", 30.0), "timeout_s", lo=0.0, lo_open=True, hi=600.0)
     dt = _num(spec.get("physics_dt_s", 0.001), "physics_dt_s", lo=0.0, lo_open=True)

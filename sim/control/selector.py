@@ -129,12 +129,19 @@ class SelectorRequest:
             raise ValueError("natural_at_corners needs one state per corner (mm, mp, pm, pp)")
 
 
-def evaluation_points(request: SelectorRequest) -> tuple[tuple[str, float, float], ...]:
-    """(label, angle_deg, speed_mps) of the nominal point and the four corners."""
-    a, v, da, dv = (request.angle_deg, request.speed_mps, request.angle_err_deg,
-                    request.speed_err_mps)
+def point_grid(angle_deg: float, speed_mps: float, angle_err_deg: float,
+               speed_err_mps: float) -> tuple[tuple[str, float, float], ...]:
+    """(label, angle_deg, speed_mps) of the nominal point (α̂, v̂) and the four corners
+    (α̂ ± δα, v̂ ± δv) in :data:`POINTS` order."""
+    a, v, da, dv = angle_deg, speed_mps, angle_err_deg, speed_err_mps
     return (("nominal", a, v), ("mm", a - da, v - dv), ("mp", a - da, v + dv),
             ("pm", a + da, v - dv), ("pp", a + da, v + dv))
+
+
+def evaluation_points(request: SelectorRequest) -> tuple[tuple[str, float, float], ...]:
+    """:func:`point_grid` of the request."""
+    return point_grid(request.angle_deg, request.speed_mps, request.angle_err_deg,
+                      request.speed_err_mps)
 
 
 def normal_margin(angle_deg: float, speed_mps: float, lip_radius_m: float,

@@ -59,11 +59,6 @@ def test_kicker_needs_lip_geometry():
         parse_run_spec(spec)
 
 
-def test_selector_is_not_a_builtin_action():
-    with pytest.raises(ValueError, match=re.escape("controller.action")):
-        parse_run_spec(_with(jump_spec(), "controller.action", "selector"))
-
-
 def test_valid_specs_parse():
     assert parse_run_spec(jump_spec()).substeps == 10
     assert parse_run_spec(jump_spec(physics_dt_s=0.0005)).substeps == 20
