@@ -23,10 +23,13 @@ run: $(STAMP)
 	  --config protocol_profile=$(PROTOCOL)
 
 test: $(STAMP)
-	$(BIN)/pytest -m "not slow"
+	$(BIN)/pytest -m "not slow and not slurm"
 
 test-all: $(STAMP)
-	$(BIN)/pytest
+	$(BIN)/pytest -m "not slurm"
+
+test-slurm: $(STAMP)
+	tools/test_slurm.sh
 
 lint: $(STAMP)
 	$(BIN)/ruff check .

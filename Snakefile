@@ -28,6 +28,14 @@ include: "workflow/rules/effects.smk"
 include: "workflow/rules/report.smk"
 
 
+# Aggregation and reporting read many small files and run for seconds: on a cluster they
+# run on the submitting host, not as cluster jobs (workflow/profiles/slurm).
+localrules:
+    run_table,
+    effects,
+    report,
+
+
 rule all:
     default_target: True
     localrule: True

@@ -2,9 +2,11 @@
 #   snakemake --workflow-profile workflow/profiles/slurm
 # Sessions are short (seconds to a few minutes) single-core jobs: they run in groups of
 # `group-components` sessions per slurm job, spec + simulation together, so the
-# scheduler is not flooded with tiny jobs. Account and partition are site-specific:
-# pass them as --default-resources slurm_account=... slurm_partition=... or edit below.
+# scheduler is not flooded with tiny jobs. The two site-specific fields are marked EDIT
+# below (slurm_partition, slurm_account); nothing else needs changing (README, "Running on
+# a cluster").
 executor: slurm
+scheduler: greedy             # the ILP scheduler buys nothing for a fan-out of equal sessions
 jobs: 50                      # slurm jobs in flight at once
 rerun-incomplete: true
 show-failed-logs: true
@@ -13,6 +15,8 @@ max-jobs-per-second: 5
 max-status-checks-per-second: 1
 retries: 1                    # one retry for a node failure; sessions are deterministic
 default-resources:
+  slurm_partition: "EDIT-partition"   # EDIT: the partition your sessions run in
+  slurm_account: "EDIT-account"       # EDIT: the account charged (delete the line if none)
   mem_mb: 1000
   runtime: 10                 # minutes
   cpus_per_task: 1
