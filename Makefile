@@ -37,6 +37,7 @@ lint: $(STAMP)
 bench: $(STAMP)
 	$(BIN)/python benchmarks/bench_sim.py
 	$(BIN)/python benchmarks/bench_stats.py
+	$(BIN)/python benchmarks/bench_pipeline.py
 
 freeze: $(STAMP)
 	$(BIN)/python -m pipeline freeze $(if $(REASON),--reason "$(REASON)")
