@@ -50,6 +50,34 @@ drivetrain:
   certification_envelope_radps: 125.7
   hard_limit_radps: 221.2
 
+physics:                      # effects beyond the rigid-body car (sim.physics; docs/platform.md
+                              #   gives the physical basis and the source of each coefficient)
+  aero:                       # cross-flow drag at the centre of pressure (body axes)
+    enabled: true
+    air_density_kgpm3: 1.2        # ISA sea level, 20 °C
+    drag_area_x_m2: 1.17          # C_d 0.45 × frontal 2.6 m² (typical SUV / off-road car)
+    drag_area_y_m2: 5.4           # C_d 0.9 × side 4.0 × 1.5 m (bluff body broadside)
+    drag_area_z_m2: 7.2           # C_d 1.0 × plan 4.0 × 1.8 m (flat-plate-like cross-flow)
+    centre_of_pressure_x_m: -0.10 # cross-flow centre of pressure 0.10 m aft of the chassis COM
+  wheel_drag:                 # τ = −(T_c tanh(Ω/Ω_s) + c_v Ω) per wheel, reacting on the hub
+    enabled: true
+    coulomb_nm: 3.0               # bearing ≈ 0.5 + residual brake-pad drag ≈ 2.5 N·m
+    viscous_nms: 0.02             # motor iron / windage loss, N·m per rad/s
+    smoothing_radps: 0.5          # numerical: smooth Coulomb part through Ω = 0
+  motor:                      # τ_env(Ω) = min(τ_peak, P / |Ω|), motoring quadrant only
+    enabled: true
+    peak_torque_nm: 1200.0        # = the paper's effective airborne bound τ_max
+    peak_power_w: 70000.0         # per wheel: base speed 58.3 rad/s; 350 N·m left at the 200 rad/s guard
+  tyre:                       # tyre contact force in place of the rigid wheel contact
+    enabled: true
+    stiffness_npm: 2.2e+5         # radial rate of a light-truck / off-road tyre at ≈ 2 bar
+    progressive_npm2: 1.8e+6      # tangent rate doubles at 61 mm deflection
+    damping_nspm: 400.0           # radial structural damping (wheel-hop damping ratio ≈ 0.06)
+    bottoming_deflection_m: 0.12  # rim reaches the road (≈ 0.6 × a 0.2 m sidewall): rigid, inelastic rim contact
+    longitudinal_stiffness_npm: 3.0e+5   # brush (tread + carcass) stiffness of the patch
+    lateral_stiffness_npm: 1.5e+5
+    tangential_damping_nspm: 1000.0
+
 contact:
   friction: 1.0               # lateral friction on wheels and ground (Bullet multiplies them)
 

@@ -16,6 +16,7 @@ starts ``gap_m`` beyond the back face; it is recorded, the surface there is the 
 from __future__ import annotations
 
 import functools
+import itertools
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass
@@ -26,6 +27,8 @@ import yaml
 
 TERRAIN_YAML = Path(__file__).resolve().parents[1] / "protocol" / "terrain.yaml"
 PROFILES = ("flat", "tabletop", "kicker")
+_BUCKET_M = 0.5     # x strip of the nearest-point search
+_REACH_M = 1.0      # the search is exact within this distance of the surface
 
 
 @functools.cache
@@ -92,22 +95,67 @@ class Terrain:
         arr = np.asarray(self.points)
         return arr[:, 0], arr[:, 1]
 
+    @functools.cached_property
+    def _segment_buckets(self) -> dict[int, tuple[tuple[float, ...], ...]]:
+        """Profile segments (x0, z0, dx, dz, 1/length²) near each ``_BUCKET_M`` wide strip
+        of x: every segment within ``_REACH_M`` of the strip (ground either side, ramp
+        surface, back face).  Outside the buckets the profile is the plane z = 0."""
+        if self.lip_x is None:
+            return {}
+        x_first = self.points[0][0]
+        rows = [(x_first - 2.0 * _REACH_M, 0.0), *self.points, (self.lip_x, 0.0),
+                (self.lip_x + 2.0 * _REACH_M, 0.0)]
+        buckets: dict[int, list] = {}
+        for (x0, z0), (x1, z1) in itertools.pairwise(rows):
+            dx, dz = x1 - x0, z1 - z0
+            seg = (x0, z0, dx, dz, 1.0 / (dx * dx + dz * dz))
+            lo = math.floor((min(x0, x1) - _REACH_M) / _BUCKET_M)
+            hi = math.floor((max(x0, x1) + _REACH_M) / _BUCKET_M)
+            for key in range(lo, hi + 1):
+                buckets.setdefault(key, []).append(seg)
+        lo = math.floor((x_first - _REACH_M) / _BUCKET_M)
+        hi = math.floor((self.lip_x + _REACH_M) / _BUCKET_M)
+        return {key: tuple(segs) for key, segs in buckets.items() if lo <= key <= hi}
+
+    def nearest_point(self, x: float, z: float) -> tuple[float, float, float]:
+        """Nearest profile point (px, pz) to (x, z) and the signed distance to it (m,
+        negative below the surface), exact within ``_REACH_M`` of the surface (the tyre
+        contact search)."""
+        segs = self._segment_buckets.get(math.floor(x / _BUCKET_M))
+        if segs is None:
+            return x, 0.0, z
+        best = (math.inf, x, 0.0, 1.0)
+        for x0, z0, dx, dz, inv_len2 in segs:
+            ex, ez = x - x0, z - z0
+            t = min(1.0, max(0.0, (ex * dx + ez * dz) * inv_len2))
+            px, pz = x0 + t * dx, z0 + t * dz
+            d2 = (x - px) ** 2 + (z - pz) ** 2
+            if d2 < best[0]:
+                best = (d2, px, pz, dx * ez - dz * ex)   # > 0: left of the segment = above
+        d2, px, pz, side = best
+        dist = math.sqrt(d2)
+        return px, pz, dist if side >= 0.0 else -dist
+
     def mesh(self) -> tuple[list[list[float]], list[int]]:
-        """Vertices and triangle indices of the ramp (top surface and back face)."""
+        """Vertices and triangle indices of the ramp (top surface and back face).
+
+        Mirror-symmetric about y = 0: every profile point has vertices at y = −w/2, 0, +w/2
+        and the two half-strips are split along mirrored diagonals, so a wheel at +y meets
+        the mirror image of the triangles a wheel at −y meets (a single diagonal across the
+        full width made the left and right contacts differ: roll symmetry, docs/platform.md).
+        """
         half = self.width / 2.0
         vertices: list[list[float]] = []
-        for x, z in self.points:
-            vertices += [[x, -half, z], [x, half, z]]
+        rows = [*self.points, (self.lip_x, 0.0)]
+        for x, z in rows:
+            vertices += [[x, -half, z], [x, 0.0, z], [x, half, z]]
         indices: list[int] = []
-        for i in range(len(self.points) - 1):
-            a, d, b, c = 2 * i, 2 * i + 1, 2 * i + 2, 2 * i + 3
-            indices += [a, b, c, a, c, d]
-        top_r, top_l = len(vertices) - 2, len(vertices) - 1
-        vertices += [[self.lip_x, -half, 0.0], [self.lip_x, half, 0.0]]
-        bot_r, bot_l = top_r + 2, top_r + 3
-        indices += [top_r, bot_r, bot_l, top_r, bot_l, top_l]
+        for i in range(len(rows) - 1):
+            r0, m0, l0 = 3 * i, 3 * i + 1, 3 * i + 2
+            r1, m1, l1 = r0 + 3, m0 + 3, l0 + 3
+            indices += [m0, r0, r1, m0, r1, m1]      # right half (y < 0)
+            indices += [m0, m1, l1, m0, l1, l0]      # left half, mirrored diagonal m0–l1
         return vertices, indices
-
 
 def _arc_steps(sweep: float, facet_deg: float) -> int:
     return max(1, math.ceil(math.degrees(sweep) / facet_deg - 1e-9))

@@ -27,6 +27,13 @@ from pathlib import Path
 
 import yaml
 
+from sim.physics.aero import Aero
+from sim.physics.motor import Motor
+from sim.physics.tyre import Tyre
+from sim.physics.tyre import rim_radius as tyre_rim_radius
+from sim.physics.tyre import static_deflection as tyre_static_deflection
+from sim.physics.wheel_drag import WheelDrag
+
 CORNERS = ("fl", "fr", "rl", "rr")
 GRAVITY_MPS2 = 9.81
 PROTOCOL_DIR = Path(__file__).resolve().parents[1] / "protocol"
@@ -75,6 +82,55 @@ def _number(tree: Mapping, path: str, *, positive: bool = False, lo=None, hi=Non
     return float(node)
 
 
+def _flag(tree: Mapping, path: str) -> bool:
+    node = tree
+    for part in path.split("."):
+        node = node[part]
+    if not isinstance(node, bool):
+        raise ValueError(f"vehicle.{path}: must be true or false, got {node!r}")
+    return node
+
+
+@dataclass(frozen=True)
+class Physics:
+    """The declared physics options (protocol/vehicle.yaml ``physics:``; sim.physics)."""
+
+    aero: Aero
+    wheel_drag: WheelDrag
+    motor: Motor
+    tyre: Tyre
+
+
+def _physics(n: Mapping) -> Physics:
+    def num(path, **kw):
+        return _number(n, f"physics.{path}", **kw)
+
+    return Physics(
+        aero=Aero(enabled=_flag(n, "physics.aero.enabled"),
+                  air_density_kgpm3=num("aero.air_density_kgpm3", positive=True),
+                  drag_area_x_m2=num("aero.drag_area_x_m2", lo=0.0),
+                  drag_area_y_m2=num("aero.drag_area_y_m2", lo=0.0),
+                  drag_area_z_m2=num("aero.drag_area_z_m2", lo=0.0),
+                  centre_of_pressure_x_m=num("aero.centre_of_pressure_x_m", lo=-2.0, hi=2.0)),
+        wheel_drag=WheelDrag(enabled=_flag(n, "physics.wheel_drag.enabled"),
+                             coulomb_nm=num("wheel_drag.coulomb_nm", lo=0.0),
+                             viscous_nms=num("wheel_drag.viscous_nms", lo=0.0),
+                             smoothing_radps=num("wheel_drag.smoothing_radps", positive=True)),
+        motor=Motor(enabled=_flag(n, "physics.motor.enabled"),
+                    peak_torque_nm=num("motor.peak_torque_nm", positive=True),
+                    peak_power_w=num("motor.peak_power_w", positive=True)),
+        tyre=Tyre(enabled=_flag(n, "physics.tyre.enabled"),
+                  stiffness_npm=num("tyre.stiffness_npm", positive=True),
+                  progressive_npm2=num("tyre.progressive_npm2", lo=0.0),
+                  damping_nspm=num("tyre.damping_nspm", lo=0.0),
+                  bottoming_deflection_m=num("tyre.bottoming_deflection_m", positive=True),
+                  longitudinal_stiffness_npm=num("tyre.longitudinal_stiffness_npm",
+                                                 positive=True),
+                  lateral_stiffness_npm=num("tyre.lateral_stiffness_npm", positive=True),
+                  tangential_damping_nspm=num("tyre.tangential_damping_nspm", lo=0.0)),
+    )
+
+
 @dataclass(frozen=True)
 class Vehicle:
     """Derived vehicle model used by the world builder and the controllers (SI units)."""
@@ -116,6 +172,8 @@ class Vehicle:
     approach: dict
     run: dict
     controller_defaults: dict
+    physics: Physics
+    tyre_reference_deflection: float   # δ_ref: nominal static tyre deflection (m; 0 if rigid)
 
     @property
     def total_mass(self) -> float:
@@ -209,6 +267,11 @@ def load_vehicle(overrides: Mapping | None = None, mass_offset_kg: float = 0.0) 
                          f"{i_ch_pitch0:.1f}, yaw) violates the triangle inequality")
     free_extension = m_ch0 * GRAVITY_MPS2 / 4.0 / k   # the nominal car sits at q = 0
     xf, xr = wheelbase / 2.0 - cog_fwd, -wheelbase / 2.0 - cog_fwd
+    physics = _physics(n)
+    tyre_ref = 0.0
+    if physics.tyre.enabled:   # like the springs: the nominal car sits at the loaded radius
+        load = (m_ch0 / 4.0 + m_hub + m_wheel) * GRAVITY_MPS2
+        tyre_ref = tyre_static_deflection(physics.tyre, load)
     return Vehicle(
         chassis_mass=m_ch, hub_mass=m_hub, wheel_mass=m_wheel,
         chassis_inertia=(i_roll * inertia_scale, i_ch_pitch0 * inertia_scale,
@@ -238,6 +301,8 @@ def load_vehicle(overrides: Mapping | None = None, mass_offset_kg: float = 0.0) 
         approach={key: _number(n, f"approach.{key}", lo=0.0) for key in n["approach"]},
         run={key: _number(n, f"run.{key}", positive=True) for key in n["run"]},
         controller_defaults=dict(n["controller_defaults"]),
+        physics=physics,
+        tyre_reference_deflection=tyre_ref,
     )
 
 
@@ -260,6 +325,13 @@ def _urdf_text(v: Vehicle) -> str:
     ]
     lower = v.travel_bump
     upper = v.travel_droop
+    # With the tyre option sim.world applies the tyre force and the wheel's rigid sphere is
+    # the rim (sim.physics.tyre.rim_radius): it touches only once the tyre has bottomed.
+    sphere = v.wheel_radius
+    if v.physics.tyre.enabled:
+        sphere = tyre_rim_radius(v.physics.tyre, v.wheel_radius + v.tyre_reference_deflection)
+    wheel_collision = (f'<collision><origin xyz="0 0 0" rpy="0 0 0"/>'
+                       f'<geometry><sphere radius="{sphere!r}"/></geometry></collision>')
     for i, corner in enumerate(CORNERS):
         parts += [
             f'<link name="hub_{corner}">',
@@ -274,8 +346,7 @@ def _urdf_text(v: Vehicle) -> str:
             f'<link name="wheel_{corner}">',
             _inertial(v.wheel_mass, v.wheel_transverse_inertia, v.wheel_spin_inertia,
                       v.wheel_transverse_inertia),
-            f'<collision><origin xyz="0 0 0" rpy="0 0 0"/>'
-            f'<geometry><sphere radius="{v.wheel_radius!r}"/></geometry></collision>',
+            wheel_collision,
             '</link>',
             f'<joint name="spin_{corner}" type="continuous">'
             f'<parent link="hub_{corner}"/><child link="wheel_{corner}"/>'

@@ -8,6 +8,13 @@ with rolling/spinning friction and restitution 0, and a wheel counted as touchin
 contact distance ≤ 0 or normal force > 0.  Contact ERP is lowered to 0.01 (our choice,
 measured: time-step convergence of the takeoff state) and the bump stop is damped (sim.vehicle;
 measured: roll symmetry after hard landings).
+
+The declared physics options (protocol/vehicle.yaml ``physics:``, sim.physics) act every
+sub-step: the motor envelope clips each wheel torque at the current spin, the spin-down
+drag adds to it, the tyre force (when on, the wheel's rigid sphere is the rim, touching
+only once the tyre has bottomed) acts on each wheel at its contact point, and the
+aerodynamic force acts on the chassis at its centre of pressure.  A wheel touches when its
+tyre carries load or its sphere is in contact by the rule above.
 """
 
 from __future__ import annotations
@@ -17,12 +24,10 @@ from dataclasses import dataclass
 
 import pybullet as pb
 
+from sim.physics import aero, motor, tyre, wheel_drag
 from sim.terrain import Terrain
-from sim.vehicle import GRAVITY_MPS2, Vehicle, urdf_path
+from sim.vehicle import CORNERS, GRAVITY_MPS2, Vehicle, urdf_path
 
-SUSP_JOINTS = (0, 2, 4, 6)      # hub links / prismatic joints, corners fl fr rl rr
-WHEEL_JOINTS = (1, 3, 5, 7)     # wheel links / continuous joints
-ALL_JOINTS = SUSP_JOINTS + WHEEL_JOINTS
 # Contact penetration recovery (Bullet default 0.2).  0.01 brings the 35°/13 m/s takeoff
 # speed at 1 ms within 0.41 % of 0.5 ms (1.10 % at the default); docs/platform.md.
 CONTACT_ERP = 0.01
@@ -41,6 +46,7 @@ class State:
     pitch_rate: float
     yaw_rate: float
     stroke: tuple[float, ...]    # prismatic joint position q per corner (m, + extends)
+    tyre_deflection: tuple[float, ...]   # radial tyre deflection δ per wheel (m; 0 if rigid)
     wheel_speed: tuple[float, ...]   # wheel spin relative to the hub (rad/s, + rolls forward)
     wheel_pos: tuple[tuple[float, float, float], ...]
     vz_massavg: float            # Σ m_i v_z,i / Σ m_i over all links (SPEC §3)
@@ -99,22 +105,31 @@ class World:
                               spinningFriction=0.0, restitution=0.0, physicsClientId=cid)
         self.body = pb.loadURDF(urdf_path(vehicle), flags=pb.URDF_USE_INERTIA_FROM_FILE,
                                 physicsClientId=cid)
+        names = {pb.getJointInfo(self.body, j, physicsClientId=cid)[1].decode(): j
+                 for j in range(pb.getNumJoints(self.body, physicsClientId=cid))}
+        self.susp_joints = tuple(names[f"susp_{c}"] for c in CORNERS)
+        self.wheel_joints = tuple(names[f"spin_{c}"] for c in CORNERS)
+        self.all_joints = self.susp_joints + self.wheel_joints
+        self.mu = vehicle.friction * vehicle.friction * friction_scale   # Bullet's product
+        self.tyre_slide = [[0.0, 0.0] for _ in CORNERS]     # brush deflection per wheel (m)
+        self.tyre_contact = [False] * 4
+        self.tyre_deflection = [0.0] * 4
         self.link_masses = [pb.getDynamicsInfo(self.body, j, physicsClientId=cid)[0]
-                            for j in ALL_JOINTS]
+                            for j in self.all_joints]
         self.base_mass = pb.getDynamicsInfo(self.body, -1, physicsClientId=cid)[0]
-        for link in (-1, *ALL_JOINTS):
+        for link in (-1, *self.all_joints):
             pb.changeDynamics(self.body, link, linearDamping=0.0, angularDamping=0.0,
                               maxJointVelocity=1000.0, restitution=0.0, rollingFriction=0.0,
                               spinningFriction=0.0, physicsClientId=cid)
-        for j in WHEEL_JOINTS:
+        for j in self.wheel_joints:
             pb.changeDynamics(self.body, j, lateralFriction=vehicle.friction * friction_scale,
                               physicsClientId=cid)
-        for j in SUSP_JOINTS:
+        for j in self.susp_joints:
             pb.changeDynamics(self.body, j, jointLowerLimit=vehicle.travel_bump,
                               jointUpperLimit=vehicle.travel_droop,
                               jointLimitForce=vehicle.limit_force, physicsClientId=cid)
-        pb.setJointMotorControlArray(self.body, list(ALL_JOINTS), pb.VELOCITY_CONTROL,
-                                     forces=[0.0] * 8, physicsClientId=cid)
+        pb.setJointMotorControlArray(self.body, list(self.all_joints), pb.VELOCITY_CONTROL,
+                                     forces=[0.0] * len(self.all_joints), physicsClientId=cid)
 
     def place(self, x: float, speed: float, height: float = 0.0) -> None:
         """Put the car at static ride height with all wheels on z = ``height``, rolling.
@@ -134,10 +149,11 @@ class World:
         pb.resetBaseVelocity(self.body, (vx, 0.0, vz), (0.0, 0.0, 0.0),
                              physicsClientId=self.client)
         for i in range(4):
-            pb.resetJointState(self.body, SUSP_JOINTS[i], q[i], 0.0,
+            pb.resetJointState(self.body, self.susp_joints[i], q[i], 0.0,
                                physicsClientId=self.client)
-            pb.resetJointState(self.body, WHEEL_JOINTS[i], 0.0, speed / v.wheel_radius,
+            pb.resetJointState(self.body, self.wheel_joints[i], 0.0, speed / v.wheel_radius,
                                physicsClientId=self.client)
+        self.tyre_slide = [[0.0, 0.0] for _ in CORNERS]
 
     def step(self, wheel_torque: list[float], u_cmd: list[float]) -> None:
         """One control step: ``substeps`` physics steps, each with the element slewed toward
@@ -147,9 +163,11 @@ class World:
         with w(u) the element's wheel-side offset (``Vehicle.wheel_offset``) and
         stop(q) = c_stop · pen² over the last ``stop_zone`` of travel at either end
         (SPEC §1a); the bump stop also damps, − d_stop (pen / zone) q̇ (our choice).
+        Wheel torque per sub-step: the command clipped to the motor envelope at the current
+        spin (``physics.motor``) plus the spin-down drag (``physics.wheel_drag``).
         """
         v = self.vehicle
-        torque = list(wheel_torque)
+        ph = v.physics
         du = v.slew_per_s * self.dt
         k, c, q_free = v.spring_rate, self.damper, v.free_extension
         bump_on, droop_on = v.travel_bump + v.stop_zone, v.travel_droop - v.stop_zone
@@ -157,6 +175,7 @@ class World:
         element = self.element_u
         offsets = [v.wheel_offset(e) for e in element]
         cid, body = self.client, self.body
+        joints = list(self.all_joints)
         get_states, control, advance = pb.getJointStates, pb.setJointMotorControlArray, \
             pb.stepSimulation
         for _ in range(self.substeps):
@@ -165,9 +184,10 @@ class World:
                 if e != 0.0:
                     element[i] += du if e > du else (-du if e < -du else e)
                     offsets[i] = v.wheel_offset(element[i])
+            states = get_states(body, joints, physicsClientId=cid)
             forces = []
-            for i, (q, qd, _, _) in enumerate(get_states(body, SUSP_JOINTS,
-                                                         physicsClientId=cid)):
+            for i in range(4):
+                q, qd = states[i][0], states[i][1]
                 f = k * (q_free + offsets[i] - q) - c * qd
                 if q < bump_on:
                     pen = bump_on - q
@@ -176,9 +196,80 @@ class World:
                     pen = q - droop_on
                     f -= c_stop * pen * pen
                 forces.append(f)
-            control(body, ALL_JOINTS, pb.TORQUE_CONTROL, forces=forces + torque,
-                    physicsClientId=cid)
+            for i in range(4):
+                spin = states[4 + i][1]
+                tau = wheel_torque[i]
+                if ph.motor.enabled:
+                    tau = motor.limit(ph.motor, tau, spin)
+                if ph.wheel_drag.enabled:
+                    tau += wheel_drag.drag_torque(ph.wheel_drag, spin)
+                forces.append(tau)
+            control(body, joints, pb.TORQUE_CONTROL, forces=forces, physicsClientId=cid)
+            if ph.tyre.enabled:
+                self._apply_tyres()
+            if ph.aero.enabled:
+                self._apply_aero()
             advance(physicsClientId=cid)
+
+    def _apply_tyres(self) -> None:
+        """Tyre force (sim.physics.tyre) on each wheel at its contact with the profile."""
+        cid, body, v = self.client, self.body, self.vehicle
+        p = v.physics.tyre
+        r_free = v.wheel_radius + v.tyre_reference_deflection
+        links = pb.getLinkStates(body, self.wheel_joints, computeLinkVelocity=1,
+                                 computeForwardKinematics=1, physicsClientId=cid)
+        for i, lk in enumerate(links):
+            c, vel, ang = lk[0], lk[6], lk[7]
+            px, pz, dist = self.terrain.nearest_point(c[0], c[2])
+            deflection = r_free - dist
+            self.tyre_deflection[i] = max(0.0, deflection)
+            if deflection <= 0.0:
+                self.tyre_contact[i] = False
+                self.tyre_slide[i] = [0.0, 0.0]
+                continue
+            ex, ez = c[0] - px, c[2] - pz
+            norm = math.hypot(ex, ez)
+            sign = 1.0 if dist >= 0.0 else -1.0
+            nx, nz = sign * ex / norm, sign * ez / norm
+            f_n = tyre.normal_force(p, deflection, -(vel[0] * nx + vel[2] * nz))
+            self.tyre_contact[i] = f_n > 0.0
+            # rim point at the contact: r = −n (r_free − δ); v_P = v_c + ω × r
+            arm = r_free - deflection
+            rx, rz = -nx * arm, -nz * arm
+            vpx = vel[0] + ang[1] * rz
+            vpy = vel[1] + ang[2] * rx - ang[0] * rz
+            vpz = vel[2] - ang[1] * rx
+            m = pb.getMatrixFromQuaternion(lk[1])
+            ax, ay, az = m[1], m[4], m[7]                  # spin axis (link y) in world
+            lx, ly, lz = ay * nz, az * nx - ax * nz, -ay * nx      # a × n
+            ln = math.sqrt(lx * lx + ly * ly + lz * lz)
+            lx, ly, lz = lx / ln, ly / ln, lz / ln
+            tx, ty, tz = -nz * ly, nz * lx - nx * lz, nx * ly      # n × t_long
+            slip = (vpx * lx + vpy * ly + vpz * lz, vpx * tx + vpy * ty + vpz * tz)
+            f_long, f_lat = tyre.tangential_force(p, self.tyre_slide[i], slip, self.dt,
+                                                  self.mu * f_n)
+            force = (f_n * nx + f_long * lx + f_lat * tx, f_long * ly + f_lat * ty,
+                     f_n * nz + f_long * lz + f_lat * tz)
+            at = (c[0] + rx, c[1], c[2] + rz)
+            pb.applyExternalForce(body, self.wheel_joints[i], force, at, pb.WORLD_FRAME,
+                                  physicsClientId=cid)
+
+    def _apply_aero(self) -> None:
+        """Aerodynamic force (sim.physics.aero) on the chassis at its centre of pressure."""
+        cid, body, p = self.client, self.body, self.vehicle.physics.aero
+        pos, orn = pb.getBasePositionAndOrientation(body, physicsClientId=cid)
+        vel, _ = pb.getBaseVelocity(body, physicsClientId=cid)
+        r = pb.getMatrixFromQuaternion(orn)      # row-major body → world
+        vb = (r[0] * vel[0] + r[3] * vel[1] + r[6] * vel[2],
+              r[1] * vel[0] + r[4] * vel[1] + r[7] * vel[2],
+              r[2] * vel[0] + r[5] * vel[1] + r[8] * vel[2])
+        fb = aero.body_force(p, vb)
+        fw = (r[0] * fb[0] + r[1] * fb[1] + r[2] * fb[2],
+              r[3] * fb[0] + r[4] * fb[1] + r[5] * fb[2],
+              r[6] * fb[0] + r[7] * fb[1] + r[8] * fb[2])
+        x_cp = p.centre_of_pressure_x_m
+        at = (pos[0] + r[0] * x_cp, pos[1] + r[3] * x_cp, pos[2] + r[6] * x_cp)
+        pb.applyExternalForce(body, -1, fw, at, pb.WORLD_FRAME, physicsClientId=cid)
 
     def state(self) -> State:
         """Read the state after the last step (SPEC §3 quantities)."""
@@ -190,8 +281,8 @@ class World:
         wx = r[0] * ang[0] + r[3] * ang[1] + r[6] * ang[2]
         wy = r[1] * ang[0] + r[4] * ang[1] + r[7] * ang[2]
         wz = r[2] * ang[0] + r[5] * ang[1] + r[8] * ang[2]
-        joints = pb.getJointStates(body, ALL_JOINTS, physicsClientId=cid)
-        links = pb.getLinkStates(body, ALL_JOINTS, computeLinkVelocity=1,
+        joints = pb.getJointStates(body, self.all_joints, physicsClientId=cid)
+        links = pb.getLinkStates(body, self.all_joints, computeLinkVelocity=1,
                                  computeForwardKinematics=1, physicsClientId=cid)
         vz_sum = self.base_mass * vel[2]
         for m, link in zip(self.link_masses, links, strict=True):
@@ -205,9 +296,11 @@ class World:
             pos=pos, vel=vel, roll=roll, pitch=-pitch_y, yaw=yaw,
             roll_rate=wx, pitch_rate=-wy, yaw_rate=wz,
             stroke=tuple(joints[i][0] for i in range(4)),
+            tyre_deflection=tuple(self.tyre_deflection),
             wheel_speed=tuple(joints[4 + i][1] for i in range(4)),
             wheel_pos=tuple(links[4 + i][0] for i in range(4)),
             vz_massavg=vz_sum / total,
-            contact=tuple(j in touching for j in WHEEL_JOINTS),
+            contact=tuple(self.wheel_joints[i] in touching or self.tyre_contact[i]
+                          for i in range(4)),
             contact_body=-1 in touching,
         )

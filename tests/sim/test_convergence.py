@@ -1,9 +1,11 @@
 """Time-step convergence (SPEC §1): 1 ms physics against 0.5 ms at 35°/13 m/s.
 
-Measured (docs/platform.md): takeoff speed −0.41 %, pitch +0.24 %, wheel spins −0.48 /
-−0.37 %, flight time 0.00 %, pitch rate 0.1 s into the flight +0.04 %.  The pitch rate
-sampled at the last-contact control step differs by 2.39 %: it changes by several percent
-per 10 ms inside the lift-off window, so a sub-step shift of the rear-wheel release moves it.
+With the protocol's physics options (tyre force in place of the rigid wheel contact;
+docs/platform.md) the measured 1 ms − 0.5 ms differences are: takeoff speed +0.08 %, pitch
++0.01 %, pitch rate at the last-contact step +0.40 %, wheel spins −0.06 / −0.29 % (fl / rl),
+flight time 0.00 %, pitch rate 0.1 s into the flight +0.29 %.  With rigid wheel contacts
+the last-contact pitch rate was 2.39 % apart (a sub-step shift of the rear-wheel release
+inside the lift-off window); the smooth tyre force release removes that.
 """
 
 import pytest
@@ -36,8 +38,6 @@ def test_flight_time_and_flight_pitch_rate_within_1_percent(pair):
     assert rate[0] == pytest.approx(rate[1], rel=0.01)
 
 
-@pytest.mark.xfail(strict=True, reason="measured: the pitch rate at the last-contact step is "
-                   "2.39 % apart between 1 ms and 0.5 ms (sampled inside the lift-off window)")
 def test_last_contact_pitch_rate_within_1_percent(pair):
     coarse, fine = (run.events for run in pair)
     assert coarse["takeoff_pitch_rate_radps"] == pytest.approx(

@@ -20,8 +20,16 @@ def test_dart_moves_landing_pitch_toward_surface(run_cached):
     assert abs(math.degrees(dart["first_contact_pitch_rad"])) < 3.0
 
 
+# The guard tests fly the 30°/13 m/s tabletop with the protocol's physics options: there the
+# natural first contact is the steepest (−24°, SPEC §1a), DART drives the wheels hardest and
+# the spins reach the guard (measured 199.9 rad/s guarded, 227.8 unguarded).  At 35°/13 the
+# motor's power limit (physics.motor: 350 N·m left at 200 rad/s) keeps DART's wheels at
+# 193 rad/s, guarded or not, so the guard never acts there (it did without the envelope).
+GUARD_CASE = {"angle": 30.0, "speed": 13.0}
+
+
 def test_guard_keeps_every_driven_wheel_below_200(run_cached):
-    run = run_cached(jump_spec(airborne="dart"))
+    run = run_cached(jump_spec(airborne="dart", **GUARD_CASE))
     p1 = _p1(run)
     spins = p1[WHEELS].to_numpy()
     torques = p1[TORQUES].to_numpy()
@@ -32,7 +40,7 @@ def test_guard_keeps_every_driven_wheel_below_200(run_cached):
 
 
 def test_unguarded_ablation_exceeds_200(run_cached):
-    run = run_cached(jump_spec(airborne="dart_unguarded"))
+    run = run_cached(jump_spec(airborne="dart_unguarded", **GUARD_CASE))
     assert abs(_p1(run)[WHEELS].to_numpy()).max() > 205.0
     assert run.events["max_abs_wheel_speed_radps"] > 205.0
 

@@ -1,5 +1,7 @@
 """Momentum exchange in flight (SPEC §1): a wheel-torque pulse in zero g changes the body
-pitch rate by Σ I_w ΔΩ / I_yy (nose-up positive) and conserves total angular momentum."""
+pitch rate by Σ I_w ΔΩ / I_yy (nose-up positive) and conserves total angular momentum.
+Runs with the protocol's physics options (motor envelope, spin-down drag, aero: zero
+airspeed here), which change ΔΩ but not the exchange."""
 
 import numpy as np
 import pybullet as pb
@@ -7,18 +9,18 @@ import pytest
 
 from sim.terrain import build_terrain, load_mesh_defaults
 from sim.vehicle import load_vehicle
-from sim.world import ALL_JOINTS, SUSP_JOINTS, World
+from sim.world import World
 
 
-def angular_momentum(client: int, body: int) -> np.ndarray:
+def angular_momentum(client: int, body: int, joints: tuple[int, ...]) -> np.ndarray:
     """Total angular momentum about the system COM from every link's COM state."""
     parts = []
     pos, orn = pb.getBasePositionAndOrientation(body, physicsClientId=client)
     vel, ang = pb.getBaseVelocity(body, physicsClientId=client)
     parts.append((-1, pos, orn, vel, ang))
-    for j, st in zip(ALL_JOINTS, pb.getLinkStates(body, ALL_JOINTS, computeLinkVelocity=1,
-                                                   computeForwardKinematics=1,
-                                                   physicsClientId=client), strict=True):
+    for j, st in zip(joints, pb.getLinkStates(body, joints, computeLinkVelocity=1,
+                                               computeForwardKinematics=1,
+                                               physicsClientId=client), strict=True):
         parts.append((j, st[0], st[1], st[6], st[7]))
     masses = [pb.getDynamicsInfo(body, j, physicsClientId=client)[0] for j, *_ in parts]
     com = sum(m * np.asarray(p[1]) for m, p in zip(masses, parts, strict=True)) / sum(masses)
@@ -39,7 +41,7 @@ def zero_g_world():
     world = World(client, veh, build_terrain({"profile": "flat"}, load_mesh_defaults()),
                   0.001, 10, gravity=0.0)
     world.place(0.0, 0.0, height=5.0)
-    for j in SUSP_JOINTS:   # springs unloaded in zero g: start at the free extension
+    for j in world.susp_joints:   # springs unloaded in zero g: start at the free extension
         pb.resetJointState(world.body, j, veh.free_extension, 0.0, physicsClientId=client)
     yield world
     pb.disconnect(physicsClientId=client)
@@ -49,7 +51,7 @@ def test_wheel_torque_pulse_changes_pitch_rate_by_momentum_exchange(zero_g_world
     world = zero_g_world
     veh = world.vehicle
     s0 = world.state()
-    l0 = angular_momentum(world.client, world.body)
+    l0 = angular_momentum(world.client, world.body, world.all_joints)
     for _ in range(30):                       # +1200 N·m on all wheels for 0.3 s
         world.step([1200.0] * 4, [0.0] * 4)
     for _ in range(10):                       # then coast
@@ -58,8 +60,9 @@ def test_wheel_torque_pulse_changes_pitch_rate_by_momentum_exchange(zero_g_world
     d_spin = sum(b - a for a, b in zip(s0.wheel_speed, s1.wheel_speed, strict=True))
     predicted = veh.wheel_spin_inertia * d_spin / veh.pitch_inertia
     measured = s1.pitch_rate - s0.pitch_rate
-    assert measured > 0.5                     # throttle → nose-up
+    assert measured > 0.3                     # throttle → nose-up (0.70 without the motor
+                                              # envelope, 0.43 with it)
     assert measured == pytest.approx(predicted, rel=0.02)
     wheel_momentum = veh.wheel_spin_inertia * d_spin
-    drift = np.linalg.norm(angular_momentum(world.client, world.body) - l0)
+    drift = np.linalg.norm(angular_momentum(world.client, world.body, world.all_joints) - l0)
     assert drift / wheel_momentum < 0.005

@@ -4,7 +4,7 @@ $schema: https://json-schema.org/draft/2020-12/schema
 title: DART-S vehicle
 type: object
 additionalProperties: false
-required: [mass, inertia, geometry, suspension, drivetrain, contact, approach, run,
+required: [mass, inertia, geometry, suspension, drivetrain, physics, contact, approach, run,
            controller_defaults]
 $defs:
   pos: {type: number, exclusiveMinimum: 0}
@@ -86,6 +86,55 @@ properties:
       spin_guard_radps: {$ref: "#/$defs/pos"}
       certification_envelope_radps: {$ref: "#/$defs/pos"}
       hard_limit_radps: {$ref: "#/$defs/pos"}
+  physics:
+    type: object
+    additionalProperties: false
+    required: [aero, wheel_drag, motor, tyre]
+    properties:
+      aero:
+        type: object
+        additionalProperties: false
+        required: [enabled, air_density_kgpm3, drag_area_x_m2, drag_area_y_m2, drag_area_z_m2,
+                   centre_of_pressure_x_m]
+        properties:
+          enabled: {type: boolean}
+          air_density_kgpm3: {$ref: "#/$defs/pos"}
+          drag_area_x_m2: {$ref: "#/$defs/nonneg"}
+          drag_area_y_m2: {$ref: "#/$defs/nonneg"}
+          drag_area_z_m2: {$ref: "#/$defs/nonneg"}
+          centre_of_pressure_x_m: {type: number, minimum: -2, maximum: 2}
+      wheel_drag:
+        type: object
+        additionalProperties: false
+        required: [enabled, coulomb_nm, viscous_nms, smoothing_radps]
+        properties:
+          enabled: {type: boolean}
+          coulomb_nm: {$ref: "#/$defs/nonneg"}
+          viscous_nms: {$ref: "#/$defs/nonneg"}
+          smoothing_radps: {$ref: "#/$defs/pos"}
+      motor:
+        type: object
+        additionalProperties: false
+        required: [enabled, peak_torque_nm, peak_power_w]
+        properties:
+          enabled: {type: boolean}
+          peak_torque_nm: {$ref: "#/$defs/pos"}
+          peak_power_w: {$ref: "#/$defs/pos"}
+      tyre:
+        type: object
+        additionalProperties: false
+        required: [enabled, stiffness_npm, progressive_npm2, damping_nspm,
+                   bottoming_deflection_m,
+                   longitudinal_stiffness_npm, lateral_stiffness_npm, tangential_damping_nspm]
+        properties:
+          enabled: {type: boolean}
+          stiffness_npm: {$ref: "#/$defs/pos"}
+          progressive_npm2: {$ref: "#/$defs/nonneg"}
+          damping_nspm: {$ref: "#/$defs/nonneg"}
+          bottoming_deflection_m: {$ref: "#/$defs/pos"}
+          longitudinal_stiffness_npm: {$ref: "#/$defs/pos"}
+          lateral_stiffness_npm: {$ref: "#/$defs/pos"}
+          tangential_damping_nspm: {$ref: "#/$defs/nonneg"}
   contact:
     type: object
     additionalProperties: false

@@ -1,0 +1,37 @@
+"""Aerodynamic load (physics.aero; sim.physics.aero).  Documented directions: drag opposes
+the airspeed, so the car takes off slower and flies shorter; the cross-flow pitching
+moment (centre of pressure aft of the COM) turns the nose toward the relative wind, so
+with the nose above the flight path (α > 0, most of a tabletop flight) the in-flight pitch
+rate falls (nose-down) against the run without aero."""
+
+import pytest
+
+from sim.physics.aero import body_force, pitching_moment
+from sim.vehicle import load_vehicle
+from tests.sim.conftest import jump_spec
+
+AERO_OFF = {"physics": {"aero": {"enabled": False}}}
+
+
+def test_force_and_moment_signs():
+    p = load_vehicle().physics.aero
+    fx, fy, fz = body_force(p, (13.0, 0.0, -5.0))          # nose 21° above the path
+    assert fx < 0.0 and fy == 0.0 and fz > 0.0
+    assert fx == pytest.approx(-0.5 * 1.2 * 1.17 * 169.0)
+    assert pitching_moment(p, (13.0, 0.0, -5.0)) < 0.0     # nose-down toward the wind
+    assert pitching_moment(p, (13.0, 0.0, 5.0)) > 0.0
+
+
+def _flight(run):
+    ev, tr = run.events, run.trace
+    p1 = tr[tr.phase == "P1"]
+    rate_change = p1.pitch_rate_radps.iloc[-1] - p1.pitch_rate_radps.iloc[0]
+    return ev, p1.x_m.iloc[-1] - p1.x_m.iloc[0], rate_change
+
+
+def test_aero_lowers_speed_distance_and_pitch_rate(run_cached):
+    on, dist_on, rate_on = _flight(run_cached(jump_spec()))
+    off, dist_off, rate_off = _flight(run_cached(jump_spec(vehicle=AERO_OFF)))
+    assert on["takeoff_v_mps"] < off["takeoff_v_mps"]
+    assert dist_on < dist_off
+    assert rate_on < rate_off                               # nose-down in-flight moment
