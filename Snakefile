@@ -33,3 +33,4 @@ rule all:
     localrule: True
     input:
         layout.REPORT,
+        layout.REPORT_HTML,

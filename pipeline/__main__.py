@@ -6,7 +6,7 @@
     python -m pipeline runs    --profile P --study S --out results/S/runs.parquet
     python -m pipeline effects --profile P --study S --runs results/S/runs.parquet
                                --out results/S/effects.parquet
-    python -m pipeline report  --profile P --out results/report.md
+    python -m pipeline report  --profile P --out results/report
 
 Every command except ``freeze`` loads the profile, validates it and refuses to run
 unless its hash equals the one frozen in protocol/prereg.lock. A violation prints
@@ -20,7 +20,7 @@ from pathlib import Path
 
 import pyarrow.parquet as pq
 
-from pipeline import design, expand, freeze, protocol, provenance, report, tables
+from pipeline import design, expand, freeze, protocol, provenance, tables
 from pipeline.errors import ProtocolError
 
 
@@ -84,9 +84,10 @@ def cmd_effects(args) -> None:
 
 
 def cmd_report(args) -> None:
-    """Write the minimal markdown report of the profile."""
-    proto = _frozen(args)
-    provenance.atomic_write_bytes(Path(args.out), report.render(proto).encode("utf-8"))
+    """Write the report directory of the profile (report.md, report.html, tables, figures)."""
+    from pipeline.report.build import build  # matplotlib: only the report pays the import
+
+    build(_frozen(args), args.out)
 
 
 def parser() -> argparse.ArgumentParser:

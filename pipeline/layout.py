@@ -9,7 +9,11 @@ SESSION_TRACE = (f"{RESULTS}/traces/study={{study}}/condition={{condition}}/"
                  f"session={{session}}/part-0.parquet")
 STUDY_RUNS = f"{RESULTS}/{{study}}/runs.parquet"
 STUDY_EFFECTS = f"{RESULTS}/{{study}}/effects.parquet"
-REPORT = f"{RESULTS}/report.md"
+REPORT_DIR = f"{RESULTS}/report"
+REPORT = f"{REPORT_DIR}/report.md"
+REPORT_HTML = f"{REPORT_DIR}/report.html"
+REPORT_TABLES = f"{REPORT_DIR}/tables"
+REPORT_FIGURES = f"{REPORT_DIR}/figures"
 LOGS = f"{RESULTS}/logs"
 
 

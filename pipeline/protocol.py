@@ -21,7 +21,7 @@ from pipeline.errors import ProtocolError
 SCHEMA_DIR = Path(__file__).resolve().parent.parent / "workflow" / "schemas"
 PROTOCOL_DIR = Path("protocol")
 SHARED_FILES = ("analysis.yaml", "controllers.yaml", "endpoints.yaml", "gates.yaml",
-                "noise.yaml", "terrain.yaml", "vehicle.yaml")
+                "noise.yaml", "paper.yaml", "terrain.yaml", "vehicle.yaml")
 
 
 def schema_name(rel: str) -> str:

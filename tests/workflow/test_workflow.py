@@ -89,7 +89,9 @@ def test_removed_session_is_redone_alone(ci_run):
     for path in [*removed, layout.STUDY_RUNS.format(study=key[0]),
                  layout.STUDY_EFFECTS.format(study=key[0]), layout.REPORT]:
         (ci_run / path).unlink()
-    before = mtimes(ci_run)
+    # the report (downstream of every session) is rewritten as a whole
+    before = {p: t for p, t in mtimes(ci_run).items()
+              if not p.is_relative_to(layout.REPORT_DIR)}
     assert any("session=2" in str(p) for p in before)
     snakemake(ci_run)
     after = mtimes(ci_run)

@@ -1,4 +1,9 @@
-"""Report: the minimal results/report.md (provenance, deviations, design, effects)."""
+"""Report: results/report/ (report.md, self-contained report.html, LaTeX tables, figures).
+
+The figures and tables a profile yields depend on its studies (pipeline/report/figures.py
+skips a figure whose study kind is absent), so they are directory outputs. The report()
+wrappers and captions (workflow/report/*.rst) serve `snakemake --report`.
+"""
 
 
 rule report:
@@ -7,16 +12,24 @@ rule report:
         runs=expand(layout.STUDY_RUNS, study=list(PROTOCOL.studies)),
         effects=expand(layout.STUDY_EFFECTS, study=list(PROTOCOL.studies)),
     output:
-        layout.REPORT,
+        md=report(layout.REPORT, caption="../report/report_md.rst", category="Report"),
+        html=report(layout.REPORT_HTML, caption="../report/report_html.rst",
+                    category="Report"),
+        tables=report(directory(layout.REPORT_TABLES), patterns=["{name}.tex"],
+                      caption="../report/tables.rst", category="Tables"),
+        figures=report(directory(layout.REPORT_FIGURES), patterns=["{name}.png"],
+                       caption="../report/figures.rst", category="Figures"),
     params:
         python=PYTHON,
         profile=PROFILE,
+        out=lambda wildcards, output: Path(output.md).parent,
     log:
         log_file("report", PROFILE),
     localrule: True
     threads: 1
     resources:
-        mem_mb=1000,
-        runtime=5,
+        mem_mb=2000,
+        runtime=10,
     shell:
-        "{params.python} -m pipeline report --profile {params.profile} --out {output} > {log} 2>&1"
+        "{params.python} -m pipeline report --profile {params.profile} --out {params.out}"
+        " > {log} 2>&1"

@@ -1,0 +1,168 @@
+"""Assemble and write the report of a finished profile (results/report/).
+
+Order: provenance (protocol hash, freeze, code version, packages), deviations, excluded
+and incomplete records, design check, the paper-claims table, the contrast table, the
+static-authority summary (Table I analogue), the figures (or why each is skipped), and
+the Parquet files read.
+"""
+
+from importlib import metadata
+from pathlib import Path
+
+import pandas as pd
+
+from pipeline import design, freeze, layout, provenance
+from pipeline.report import claims, contrasts, figures, html, inputs, integrity, latex, markdown
+from pipeline.report import static as static_mod
+from pipeline.report.document import Block, Figure, Heading, Table, Text
+
+
+def _relative(path: str) -> Path:
+    """A report output's path relative to the report directory (pipeline.layout)."""
+    return Path(path).relative_to(layout.REPORT_DIR)
+
+
+MD, HTML = _relative(layout.REPORT), _relative(layout.REPORT_HTML)
+TABLES, FIGURES = _relative(layout.REPORT_TABLES), _relative(layout.REPORT_FIGURES)
+
+
+def provenance_rows(protocol) -> pd.DataFrame:
+    """Protocol hash, the freeze it matches, the code at freeze and now, package versions."""
+    entry = freeze.verify(protocol)
+    frozen = next(e for e in freeze.read_lock(protocol.root)["history"]
+                  if e["sequence"] == entry["sequence"])
+    packages = {**provenance.package_versions(), "matplotlib": metadata.version("matplotlib")}
+    return pd.DataFrame([
+        ("protocol profile", protocol.profile),
+        ("protocol sha256", protocol.sha256),
+        ("frozen (lock sequence, UTC, reason)",
+         f"{frozen['sequence']}, {frozen['frozen_at_utc']}, {frozen['reason'] or '-'}"),
+        ("code at freeze", frozen["code_version"]),
+        ("code now (report)", provenance.code_version()),
+        ("packages", packages),
+    ], columns=["item", "value"])
+
+
+def static_summaries(protocol, studies) -> dict[str, pd.DataFrame]:
+    """The static-authority summary of every settle study with a neutral arm."""
+    out = {}
+    for study in studies.values():
+        if not inputs.is_static_study(protocol, study.spec):
+            continue
+        arms = {a["id"]: a["controller"] for a in study.spec["arms"]}
+        neutral = [a for a, c in arms.items() if protocol.controllers[c]["action"] == "neutral"
+                   and protocol.controllers[c]["airborne"] == "none"]
+        if not neutral:
+            continue
+        settled = []
+        for (condition, session), runs in study.runs.groupby(["condition", "session"]):
+            traces = inputs.traces(protocol, study.id, condition, int(session),
+                                   list(runs["run_id"]))
+            settled += [{"run_id": rid, **static_mod.settled_state(trace)}
+                        for rid, trace in traces.items()]
+        out[study.id] = static_mod.static_summary(study.runs, pd.DataFrame(settled),
+                                                  neutral[0], arms)
+    return out
+
+
+def figure_blocks(data: figures.FigureInputs, directory: Path) -> list[Block]:
+    """Draw every registered figure whose data the profile has; say why others are not."""
+    blocks: list[Block] = [Heading(2, "Figures")]
+    for spec in figures.FIGURES:
+        prepared = spec.prepare(data)
+        if prepared is None:
+            blocks.append(Text(f"Skipped `{spec.name}` (paper {spec.paper}): this profile "
+                               f"has no {spec.needs}."))
+            continue
+        path = directory / f"{spec.name}.png"
+        spec.draw(prepared, data, path)
+        blocks.append(Figure(f"{FIGURES.as_posix()}/{path.name}",
+                             f"{spec.name} (analogue of paper {spec.paper}): {spec.caption}"))
+    return blocks
+
+
+def document(protocol, out: Path) -> list[Block]:
+    """Every block of the report; writes the LaTeX tables and figures under ``out``."""
+    claims.check_references(protocol)
+    studies = inputs.load_studies(protocol)
+    effects = inputs.all_effects(studies)
+    static = static_summaries(protocol, studies)
+    tables_dir, figures_dir = out / TABLES, out / FIGURES
+    tables_dir.mkdir(parents=True, exist_ok=True)
+    figures_dir.mkdir(parents=True, exist_ok=True)
+
+    def table(frame: pd.DataFrame, name: str, caption: str) -> Table:
+        latex.write(frame, tables_dir, name, caption)
+        return Table(frame, f"{caption} (LaTeX: `{TABLES.as_posix()}/{name}.tex`)")
+
+    blocks: list[Block] = [Heading(1, f"DART-S reproduction report: profile "
+                                      f"`{protocol.profile}`"),
+                           Heading(2, "Provenance"), Table(provenance_rows(protocol))]
+    deviations = integrity.deviation_rows(protocol)
+    blocks += [Heading(2, "Deviations from the preregistration"),
+               table(deviations, "deviations", f"{len(deviations)} re-freeze(s) of the "
+                     "profile after its preregistration") if len(deviations) else
+               Text("None: the protocol was frozen once and not changed.")]
+    runs = pd.concat([integrity.run_summary(s.id, s.runs) for s in studies.values()],
+                     ignore_index=True)
+    blocks += [Heading(2, "Excluded and incomplete records"),
+               Text(f"{int(runs['timebase_excluded'].sum())} run(s) fail the ballistic "
+                    f"time-base check (run table `timebase_ok` false) and are excluded from "
+                    f"every contrast with their pair; {int(runs['incomplete'].sum())} "
+                    f"run(s) are incomplete and count as endpoint failures."),
+               table(runs, "runs", "Runs per study, condition and arm")]
+    if not effects.empty:
+        per_contrast = effects[["study", "id", "n_timebase_excluded_runs",
+                                "n_timebase_excluded_pairs", "n_incomplete_window"]]
+        blocks.append(table(per_contrast, "exclusions",
+                            "Time-base exclusions and incomplete windows per contrast"))
+    blocks += [Heading(2, "Design check (minimum attainable p, Holm first step)"),
+               table(pd.DataFrame(design.design_rows(protocol)).drop(columns="index"),
+                     "design", "Smallest attainable Holm-adjusted p per contrast")]
+    blocks += [Heading(2, "Paper claims"),
+               Text("Each headline claim of the paper (protocol/paper.yaml), the contrasts "
+                    "of this protocol that test it and a verdict: reproduced (every "
+                    "confirmatory contrast passes its claim: Holm p < alpha, every gate, "
+                    "and the paper's sign), not reproduced, descriptive only, or not run in "
+                    "this profile. A verdict concerns direction and significance; compare "
+                    "magnitudes in the paper and ours columns. Angles in degrees (radian "
+                    "endpoints x 180/pi)."),
+               table(claims.claims_table(protocol, effects,
+                                         {s.id: s.runs for s in studies.values()}, static),
+                     "claims", "Paper claims and verdicts")]
+    blocks += [Heading(2, "Contrasts"),
+               Text("One row per prespecified contrast (effects Parquet rows). Effects are "
+                    "arm A - arm B in endpoint units; k/n and Wilson 95 % intervals for "
+                    "binary endpoints; cluster CI: two-level cluster bootstrap 95 %; p: "
+                    "exact sign-flip, Holm within the family; gates: pass, fail, or n/a "
+                    "(not applied by the contrast's gate set)."),
+               table(contrasts.contrast_rows(effects), "contrasts", "Prespecified contrasts")]
+    blocks.append(Heading(2, "Static authority (Table I analogue)"))
+    if not static:
+        blocks.append(Text("Skipped: this profile has no flat-ground settle study with a "
+                           "neutral arm."))
+    for study_id, frame in static.items():
+        blocks += [Text(f"Study `{study_id}`: {static_mod.SOURCE} Paper Table I: ride "
+                        f"height +8.3 / -6.3 cm (full lift / drop), static pitch +3.5 / "
+                        f"-3.6 deg (front-up/rear-down preset and its mirror)."),
+                   table(frame, f"static_authority_{study_id}",
+                         f"Settled ride height and pitch per arm versus neutral, {study_id}")]
+    data = figures.FigureInputs(protocol, studies, effects, inputs.condition_table(protocol))
+    blocks += figure_blocks(data, figures_dir)
+    sources = [layout.STUDY_RUNS.format(study=s) for s in studies]
+    sources += [layout.STUDY_EFFECTS.format(study=s) for s in studies]
+    blocks += [Heading(2, "Sources"),
+               Text("Generated by `python -m pipeline report` from: "
+                    + ", ".join(f"`{s}`" for s in sources)
+                    + " and the session trace Parquet files under `results/traces/`.")]
+    return blocks
+
+
+def build(protocol, out: Path = Path(layout.REPORT_DIR)) -> None:
+    """Write report.md, report.html, tables/*.tex and figures/*.png under ``out``."""
+    out = Path(out)
+    blocks = document(protocol, out)
+    title = f"DART-S reproduction report: {protocol.profile}"
+    provenance.atomic_write_bytes(out / MD, markdown.render(blocks).encode("utf-8"))
+    provenance.atomic_write_bytes(out / HTML,
+                                  html.render(blocks, out, title).encode("utf-8"))

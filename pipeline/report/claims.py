@@ -1,0 +1,137 @@
+"""The claims table: each headline claim of the paper, its numbers, ours and a verdict.
+
+The claims and their mapping to contrasts are preregistered in ``protocol/paper.yaml``
+(schema ``workflow/schemas/paper.schema.yaml``). Verdict rule (:func:`verdict`), over the
+effects rows of the claim's contrasts that this profile ran:
+
+- none ran (or the claim lists none): "not run in this profile";
+- at least one is confirmatory: "reproduced" if every confirmatory one has
+  ``claim_passes`` (Holm p < alpha and every gate; ``analysis.contrasts``) and, when the
+  claim gives ``expected_sign``, an effect of that sign; else "not reproduced";
+- all descriptive: "descriptive only".
+
+A claim with a ``summary`` (static authority, hard-limit audit) is "descriptive only" when
+the profile has the runs it summarises, else "not run in this profile".
+"""
+
+import math
+from pathlib import Path
+
+import pandas as pd
+
+from pipeline import protocol as protocol_loader
+from pipeline.errors import ProtocolError
+from pipeline.report.document import cell
+
+PAPER_FILE = "paper.yaml"
+REPRODUCED, NOT_REPRODUCED = "reproduced", "not reproduced"
+DESCRIPTIVE, NOT_RUN = "descriptive only", "not run in this profile"
+VERDICTS = (REPRODUCED, NOT_REPRODUCED, DESCRIPTIVE, NOT_RUN)
+
+
+def paper_claims(protocol) -> list[dict]:
+    """The claims of ``protocol/paper.yaml`` (a shared, frozen protocol file)."""
+    return protocol.documents[PAPER_FILE]["claims"]
+
+
+def check_references(protocol) -> None:
+    """Refuse a claim naming a contrast id that no claim family under protocol/claims has
+    (a typo would otherwise read as "not run in this profile")."""
+    root = Path(protocol.root)
+    known = {c["id"] for path in sorted((root / "claims").glob("*.yaml"))
+             for c in protocol_loader.parse_file(root, f"claims/{path.name}")["contrasts"]}
+    for i, claim in enumerate(paper_claims(protocol)):
+        for j, cid in enumerate(claim["contrasts"]):
+            if cid not in known:
+                raise ProtocolError(protocol.path(PAPER_FILE), f"claims[{i}].contrasts[{j}]",
+                                    "unknown contrast",
+                                    f"'{cid}' is in no file under {root / 'claims'}")
+
+
+def _passes(row: dict, expected_sign: int | None) -> bool:
+    passed = row["claim_passes"]
+    if passed is None or passed is pd.NA or not bool(passed):
+        return False
+    return expected_sign is None or math.copysign(1.0, row["effect"]) == expected_sign
+
+
+def verdict(rows: pd.DataFrame, expected_sign: int | None = None) -> str:
+    """The verdict of a contrast claim from the effects rows of its contrasts that ran."""
+    if rows.empty:
+        return NOT_RUN
+    confirmatory = rows[rows["status"] == "confirmatory"].to_dict("records")
+    if not confirmatory:
+        return DESCRIPTIVE
+    ok = all(_passes(r, expected_sign) for r in confirmatory)
+    return REPRODUCED if ok else NOT_REPRODUCED
+
+
+def _scaled(endpoint: str) -> tuple[float, str]:
+    """Display factor and unit of an endpoint (radians shown in degrees)."""
+    if endpoint.endswith("_radps"):
+        return 180.0 / math.pi, " deg/s"
+    if endpoint.endswith("_rad"):
+        return 180.0 / math.pi, " deg"
+    return 1.0, ""
+
+
+def describe_row(r: dict) -> str:
+    """Our numbers of one effects row: k/n per arm, effect [cluster CI], Holm p, result."""
+    factor, unit = _scaled(r["endpoint"])
+    counts = (f"{int(r['k_a'])}/{int(r['n_a'])} vs {int(r['k_b'])}/{int(r['n_b'])}; "
+              if r["binary"] and not pd.isna(r["n_a"]) else "")
+    effect = (f"effect {r['effect'] * factor:+.3g}{unit} [{r['ci_low'] * factor:+.3g}, "
+              f"{r['ci_high'] * factor:+.3g}]" if not pd.isna(r["effect"]) else "no effect")
+    result = ("" if r["status"] != "confirmatory" else
+              "; claim passes" if _passes(r, None) else "; claim fails")
+    return (f"{r['id']} ({r['status']}): {counts}{effect}, Holm p = {cell(r['p_holm'])}"
+            f"{result}")
+
+
+def static_ours(summary: dict, static: dict[str, pd.DataFrame]) -> str | None:
+    """Per arm with a summary controller: the paired mean change (and range) per study."""
+    parts = []
+    unit = " cm" if summary["quantity"].endswith("_cm") else " deg"
+    base = summary["quantity"].removesuffix("_cm").removesuffix("_deg")
+    suffix = summary["quantity"][len(base):]
+    for study_id, frame in static.items():
+        for r in frame[frame["controller"].isin(summary["controllers"])].to_dict("records"):
+            parts.append(f"{study_id}/{r['arm']}: {r[summary['quantity']]:+.2f}{unit} "
+                         f"(range {r[f'{base}_min{suffix}']:+.2f} .. "
+                         f"{r[f'{base}_max{suffix}']:+.2f}, {r['pairs']} pairs)")
+    return "; ".join(parts) or None
+
+
+def hard_limit_ours(summary: dict, runs: dict[str, pd.DataFrame]) -> str | None:
+    """Runs of the given airborne laws beyond 221.2 and 200 rad/s on any wheel."""
+    frames = [r[r["controller_airborne"].isin(summary["airborne"])] for r in runs.values()]
+    pooled = pd.concat(frames) if frames else pd.DataFrame()
+    if pooled.empty:
+        return None
+    n = len(pooled)
+    over = {k: int(pooled[f"wheel_over_{k}"].fillna(False).astype(bool).sum())
+            for k in ("221_2", "200")}
+    return (f"{over['221_2']}/{n} runs beyond 221.2 rad/s, {over['200']}/{n} beyond "
+            f"200 rad/s ({', '.join(summary['airborne'])} airborne law)")
+
+
+def claims_table(protocol, effects: pd.DataFrame, runs: dict[str, pd.DataFrame],
+                 static: dict[str, pd.DataFrame]) -> pd.DataFrame:
+    """One row per paper claim: section, claim, paper, contrasts, ours, verdict."""
+    rows = []
+    for claim in paper_claims(protocol):
+        summary = claim.get("summary")
+        if summary:
+            ours = (static_ours(summary, static) if summary["kind"] == "static_authority"
+                    else hard_limit_ours(summary, runs))
+            result = DESCRIPTIVE if ours else NOT_RUN
+        else:
+            ran = effects[effects["id"].isin(claim["contrasts"])] if not effects.empty \
+                else effects
+            result = verdict(ran, claim.get("expected_sign"))
+            ours = "; ".join(describe_row(r) for r in ran.to_dict("records")) or None
+        rows.append({"claim": claim["id"], "section": claim["section"],
+                     "statement": claim["claim"], "paper": claim["paper"],
+                     "contrasts": ", ".join(claim["contrasts"]) or "none",
+                     "ours": ours or "", "verdict": result})
+    return pd.DataFrame(rows)

@@ -1,0 +1,90 @@
+"""What each report figure plots, as pure functions of the Parquet tables.
+
+- outcome rates (paper Fig. 5): success k/n per arm with the Wilson 95 % interval of the
+  effects row (``analysis.stats.wilson_interval`` via ``contrast_table``);
+- ladders (paper Figs. 3, 4, 6a): the session-equal effect and its cluster interval per
+  condition of one (study, arm A, arm B, endpoint), against entry speed or ramp angle;
+- v* (paper Sec. V-D): the speed at which the quasi-static normal-load margin of a convex
+  lip, n(v) = g cos(alpha) - v^2 / R, crosses zero: v* = sqrt(g R cos(alpha));
+- stroke traces (paper Fig. 6b): the first pair of a jump study whose runs all lifted off,
+  and each axle's lift-off time (the sample after its last wheel contact before liftoff,
+  as ``analysis.endpoints`` defines ``liftoff_window_s``).
+"""
+
+import math
+
+import numpy as np
+import pandas as pd
+
+FRONT, REAR = ("fl", "fr"), ("rl", "rr")
+
+
+def outcome_rates(effects: pd.DataFrame) -> pd.DataFrame:
+    """One row per arm of every two-arm binary contrast: k, n, k/n and Wilson bounds."""
+    rows = []
+    binary = effects[effects["binary"].astype(bool) & effects["arm_a"].notna()]
+    for r in binary.to_dict("records"):
+        for side in ("a", "b"):
+            k, n = r[f"k_{side}"], r[f"n_{side}"]
+            if pd.isna(n) or int(n) == 0:
+                continue
+            rows.append({"study": r["study"], "contrast": r["id"], "condition": r["condition"],
+                         "endpoint": r["endpoint"], "arm": r[f"arm_{side}"], "k": int(k),
+                         "n": int(n), "rate": int(k) / int(n),
+                         "wilson_low": float(r[f"wilson_{side}_low"]),
+                         "wilson_high": float(r[f"wilson_{side}_high"])})
+    return pd.DataFrame(rows, columns=["study", "contrast", "condition", "endpoint", "arm",
+                                       "k", "n", "rate", "wilson_low", "wilson_high"])
+
+
+#: ladder kinds: x column, columns held fixed within a series, terrain profile kinds
+LADDERS = {
+    "speed": ("entry_speed_mps", ("terrain",), ("tabletop",)),
+    "mechanism": ("entry_speed_mps", ("terrain",), ("kicker",)),
+    "geometry": ("angle_deg", ("entry_speed_mps", "profile"), ("tabletop",)),
+}
+
+
+def ladder_points(effects: pd.DataFrame, conditions: pd.DataFrame, kind: str) -> pd.DataFrame:
+    """Effect rows of every series with >= 2 distinct x values, sorted by series and x.
+
+    A series is one (study, arm_a, arm_b, endpoint) plus the ladder's fixed columns;
+    ``series`` names it. Empty if the profile has no such series.
+    """
+    x, fixed, profiles = LADDERS[kind]
+    keys = ["study", "arm_a", "arm_b", "endpoint", *fixed]
+    merged = effects[effects["arm_a"].notna()].merge(conditions, on=["study", "condition"])
+    merged = merged[merged["profile"].isin(profiles)]
+    series = [g.sort_values(x).assign(series=" / ".join(map(str, key)), x=g[x])
+              for key, g in merged.groupby(keys, sort=False, dropna=False)
+              if g[x].nunique() >= 2]
+    return pd.concat(series, ignore_index=True) if series else pd.DataFrame()
+
+
+def v_star(lip_radius_m: float, angle_deg: float, g_mps2: float) -> float:
+    """v* = sqrt(g R cos(alpha)) in m/s (paper Sec. V-D: 17.96 m/s for R = 35 m, 20 deg)."""
+    return math.sqrt(g_mps2 * lip_radius_m * math.cos(math.radians(angle_deg)))
+
+
+def first_lifted_pair(runs: pd.DataFrame) -> pd.DataFrame:
+    """The runs of the first (condition, session, pair) in which every arm lifted off."""
+    keys = ["condition", "session", "pair"]
+    for _, group in runs.groupby(keys, sort=True):
+        if group["liftoff"].fillna(False).astype(bool).all():
+            return group.sort_values("order")
+    return runs.iloc[0:0]
+
+
+def axle_leave_times(trace: pd.DataFrame, liftoff: int) -> dict[str, float]:
+    """Front and rear axle lift-off times (s): the sample after the axle's last wheel
+    contact before trace index ``liftoff`` (``analysis.endpoints.find_events``); NaN if
+    the axle never touched."""
+    t = trace["t_s"].to_numpy(dtype=float)
+    out = {}
+    for name, axle in (("front", FRONT), ("rear", REAR)):
+        contact = np.zeros(len(t), dtype=bool)
+        for c in axle:
+            contact |= trace[f"contact_{c}"].fillna(False).astype(bool).to_numpy()
+        hits = np.flatnonzero(contact[:liftoff])
+        out[name] = float(t[hits[-1] + 1]) if hits.size else math.nan
+    return out

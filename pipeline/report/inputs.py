@@ -1,0 +1,78 @@
+"""Inputs of the report: run and effects tables, traces, and the condition table.
+
+Every Parquet file is refused unless it carries the frozen protocol hash
+(``pipeline.tables.check_same_protocol``).
+"""
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import pandas as pd
+import pyarrow.parquet as pq
+
+from pipeline import layout, tables
+
+
+@dataclass(frozen=True)
+class StudyData:
+    """One study of the profile: its protocol entry, run table and effects table."""
+
+    id: str
+    spec: dict
+    runs: pd.DataFrame
+    effects: pd.DataFrame
+
+
+def read_checked(path: Path, protocol) -> pd.DataFrame:
+    """A Parquet file as a DataFrame, refused if made under another protocol hash."""
+    tables.check_same_protocol(Path(path), protocol)
+    return pq.read_table(path).to_pandas()
+
+
+def load_studies(protocol) -> dict[str, StudyData]:
+    """Run and effects tables of every study of the profile, in profile order."""
+    out = {}
+    for study_id, spec in protocol.studies.items():
+        runs = read_checked(Path(layout.STUDY_RUNS.format(study=study_id)), protocol)
+        effects = read_checked(Path(layout.STUDY_EFFECTS.format(study=study_id)), protocol)
+        out[study_id] = StudyData(study_id, spec, runs, effects.assign(study=study_id))
+    return out
+
+
+def all_effects(studies: dict[str, StudyData]) -> pd.DataFrame:
+    """Every effects row of the profile (column ``study`` added), in profile order."""
+    frames = [s.effects for s in studies.values() if not s.effects.empty]
+    return pd.concat(frames, ignore_index=True) if frames else pd.DataFrame(
+        columns=["study", "id"])
+
+
+def traces(protocol, study_id: str, condition: str, session: int,
+           run_ids: list[str]) -> dict[str, pd.DataFrame]:
+    """The traces of ``run_ids`` from one session's trace Parquet, by run id."""
+    path = Path(layout.SESSION_TRACE.format(study=study_id, condition=condition,
+                                            session=session))
+    tables.check_same_protocol(path, protocol)
+    frame = pq.read_table(path, filters=[("run_id", "in", list(run_ids))]).to_pandas()
+    return {rid: t.drop(columns="run_id").reset_index(drop=True)
+            for rid, t in frame.groupby("run_id", sort=False)}
+
+
+def condition_table(protocol) -> pd.DataFrame:
+    """One row per (study, condition): terrain name, profile kind, ramp angle, lip radius
+    (terrain.yaml with the condition's overrides) and entry speed."""
+    rows = []
+    for study_id, study in protocol.studies.items():
+        for c in study["conditions"]:
+            terrain = {**protocol.terrain["profiles"][c["terrain"]],
+                       **c.get("terrain_overrides", {})}
+            rows.append({"study": study_id, "condition": c["id"], "terrain": c["terrain"],
+                         "profile": terrain["profile"], "angle_deg": terrain["angle_deg"],
+                         "lip_radius_m": terrain["lip_radius_m"],
+                         "entry_speed_mps": float(c["entry_speed_mps"])})
+    return pd.DataFrame(rows)
+
+
+def is_static_study(protocol, study: dict) -> bool:
+    """A settle study: every condition on flat ground at entry speed 0 (paper Table I)."""
+    return all(protocol.terrain["profiles"][c["terrain"]]["profile"] == "flat"
+               and c["entry_speed_mps"] == 0 for c in study["conditions"])

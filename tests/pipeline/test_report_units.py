@@ -1,0 +1,155 @@
+"""Pure pieces of the report stage against hand-computed values (pipeline/report/)."""
+
+import math
+
+import pandas as pd
+import pytest
+
+from analysis.contrasts import contrast_table
+from pipeline import protocol
+from pipeline.errors import ProtocolError
+from pipeline.report import claims, figure_data, static
+
+from .conftest import REPO, edit_yaml
+
+DESCRIPTIVE_GATES = {"speed_match_tol_mps": None, "timebase": True, "loso": False,
+                     "hard_limit_221_2": False, "complete_window": False}
+
+
+def _runs(success_a, success_b):
+    """A run table of two arms, pairs (session, pair) in order, one binary endpoint."""
+    rows = []
+    for i, (ya, yb) in enumerate(zip(success_a, success_b, strict=True)):
+        for arm, y in (("a", ya), ("b", yb)):
+            rows.append({"condition": "c", "session": i // 2 + 1, "pair": i % 2 + 1,
+                         "arm": arm, "order": 0 if arm == "a" else 1, "timebase_ok": True,
+                         "complete": True, "window_complete": True, "ok": bool(y)})
+    return pd.DataFrame(rows)
+
+
+def test_outcome_rates_carry_k_n_and_wilson_bounds_of_the_effects_row():
+    spec = {"id": "x", "family": "f", "status": "descriptive", "condition": "c", "arm_a": "a",
+            "arm_b": "b", "endpoint": "ok", "alternative": "two-sided",
+            "gates": DESCRIPTIVE_GATES}
+    effects = contrast_table(_runs([1, 1, 1, 0], [0, 0, 0, 0]), [spec], n_resamples=50)
+    rates = figure_data.outcome_rates(effects.assign(study="s"))
+    assert list(rates["arm"]) == ["a", "b"]
+    assert list(rates["k"]) == [3, 0] and list(rates["n"]) == [4, 4]
+    # Wilson 95 %, z = 1.959964: 3/4 -> [0.3006, 0.9544]; 0/4 -> [0, 0.4899]
+    assert rates["wilson_low"].tolist() == pytest.approx([0.30064, 0.0], abs=5e-5)
+    assert rates["wilson_high"].tolist() == pytest.approx([0.95442, 0.48990], abs=5e-5)
+    assert rates["rate"].tolist() == [0.75, 0.0]
+
+
+def test_outcome_rates_ignore_continuous_endpoints():
+    effects = pd.DataFrame([{"study": "s", "id": "x", "binary": False, "arm_a": "a"}])
+    assert figure_data.outcome_rates(effects).empty
+
+
+def _trace(z_end, pitch_end):
+    """1 s settle trace at 0.1 s steps: transient, then z_end/pitch_end from t = 0.5 s."""
+    t = [round(0.1 * i, 1) for i in range(11)]
+    return pd.DataFrame({"t_s": t, "z_m": [0.0] * 5 + [z_end] * 6,
+                         "pitch_rad": [0.0] * 5 + [pitch_end] * 6})
+
+
+def test_settled_state_averages_the_last_window():
+    trace = _trace(0.7, 0.05)
+    trace.loc[10, "z_m"] = 0.76                      # last sample differs: mean of 6 samples
+    state = static.settled_state(trace, window_s=0.5)
+    assert state["z_m"] == pytest.approx((0.7 * 5 + 0.76) / 6)
+    assert state["pitch_rad"] == pytest.approx(0.05)
+
+
+def test_static_summary_is_the_paired_change_versus_neutral():
+    runs = pd.DataFrame([{"run_id": f"{arm}{p}", "condition": "flat", "session": 1, "pair": p,
+                          "arm": arm} for p in (1, 2) for arm in ("neutral", "lift")])
+    settled = pd.DataFrame([
+        {"run_id": "neutral1", "z_m": 0.60, "pitch_rad": 0.0},
+        {"run_id": "lift1", "z_m": 0.68, "pitch_rad": math.radians(1.0)},
+        {"run_id": "neutral2", "z_m": 0.62, "pitch_rad": 0.0},
+        {"run_id": "lift2", "z_m": 0.71, "pitch_rad": math.radians(3.0)},
+    ])
+    out = static.static_summary(runs, settled, "neutral",
+                                {"neutral": "neutral", "lift": "static_full_lift"})
+    lift = out.set_index("arm").loc["lift"]
+    assert lift["pairs"] == 2
+    assert lift["ride_height_change_cm"] == pytest.approx(8.5)       # (8 + 9) / 2
+    assert lift["ride_height_change_min_cm"] == pytest.approx(8.0)
+    assert lift["ride_height_change_max_cm"] == pytest.approx(9.0)
+    assert lift["pitch_change_deg"] == pytest.approx(2.0)
+    assert out.set_index("arm").loc["neutral", "ride_height_change_cm"] == 0.0
+    assert list(out["arm"]) == ["neutral", "lift"]
+
+
+def _effect(status, passes, effect=1.0):
+    return {"id": "x", "status": status, "claim_passes": passes, "effect": effect}
+
+
+@pytest.mark.parametrize(("rows", "sign", "expected"), [
+    ([], None, claims.NOT_RUN),
+    ([_effect("descriptive", pd.NA)], None, claims.DESCRIPTIVE),
+    ([_effect("confirmatory", True)], None, claims.REPRODUCED),
+    ([_effect("confirmatory", True)], 1, claims.REPRODUCED),
+    ([_effect("confirmatory", True, effect=-0.5)], 1, claims.NOT_REPRODUCED),
+    ([_effect("confirmatory", False)], None, claims.NOT_REPRODUCED),
+    ([_effect("confirmatory", True), _effect("confirmatory", False)], None,
+     claims.NOT_REPRODUCED),
+    ([_effect("confirmatory", True), _effect("descriptive", pd.NA)], None, claims.REPRODUCED),
+])
+def test_verdict_rule(rows, sign, expected):
+    frame = pd.DataFrame(rows, columns=["id", "status", "claim_passes", "effect"])
+    assert claims.verdict(frame, sign) == expected
+
+
+def test_v_star_matches_the_paper():
+    # paper Sec. V-D: v* = 17.96 m/s for R = 35 m, 20 deg; 14.2 m/s for R = 22 m
+    assert figure_data.v_star(35.0, 20.0, 9.81) == pytest.approx(17.96, abs=0.005)
+    assert figure_data.v_star(22.0, 20.0, 9.81) == pytest.approx(14.2, abs=0.05)
+
+
+def test_axle_leave_times_are_the_sample_after_the_last_contact():
+    t = [0.0, 0.01, 0.02, 0.03, 0.04, 0.05]
+    front = [True, True, False, False, False, False]
+    rear = [True, True, True, True, False, False]
+    trace = pd.DataFrame({"t_s": t, "contact_fl": front, "contact_fr": front,
+                          "contact_rl": rear, "contact_rr": [False] * 6})
+    assert figure_data.axle_leave_times(trace, 4) == {"front": 0.02, "rear": 0.04}
+
+
+def test_ladder_points_need_two_values_of_the_ladder_variable():
+    effects = pd.DataFrame([{"study": "s", "id": f"c{v}", "condition": f"v{v}", "arm_a": "a",
+                             "arm_b": "b", "endpoint": "y", "effect": 0.1 * v}
+                            for v in (13, 11)])
+    conditions = pd.DataFrame([{"study": "s", "condition": f"v{v}", "terrain": "tabletop_35",
+                                "profile": "tabletop", "angle_deg": 35.0,
+                                "lip_radius_m": None, "entry_speed_mps": float(v)}
+                               for v in (13, 11)])
+    points = figure_data.ladder_points(effects, conditions, "speed")
+    assert list(points["x"]) == [11.0, 13.0]
+    assert figure_data.ladder_points(effects, conditions, "geometry").empty
+    assert figure_data.ladder_points(effects, conditions, "mechanism").empty
+
+
+def test_every_paper_claim_names_known_contrasts():
+    for name in protocol.available_profiles(REPO / "protocol"):
+        claims.check_references(protocol.load(name, REPO / "protocol"))
+
+
+def test_paper_claim_with_summary_and_contrasts_is_refused(protocol_dir):
+    def change(doc):
+        doc["claims"][3]["contrasts"] = ["fc_ok_preset_vs_natural"]
+
+    edit_yaml(protocol_dir / "paper.yaml", change)
+    with pytest.raises(ProtocolError, match=r"paper\.yaml: field 'claims\[3\]\.contrasts'"):
+        protocol.load("ci", protocol_dir)
+
+
+def test_unknown_contrast_in_a_paper_claim_is_refused(protocol_dir):
+    def change(doc):
+        doc["claims"][0]["contrasts"] = ["no_such_contrast"]
+
+    edit_yaml(protocol_dir / "paper.yaml", change)
+    message = r"field 'claims\[0\]\.contrasts\[0\]': unknown contrast"
+    with pytest.raises(ProtocolError, match=message):
+        claims.check_references(protocol.load("ci", protocol_dir))

@@ -1,0 +1,79 @@
+"""The report stage on the ci profile: files, contrasts once each, claims, HTML, --report."""
+
+import re
+
+import yaml
+
+from pipeline import layout, protocol
+from pipeline.report import claims
+
+from .conftest import snakemake
+
+
+def _section(text: str, heading: str) -> str:
+    return text.split(f"\n## {heading}\n")[1].split("\n## ")[0]
+
+
+def _contrast_ids(workdir):
+    proto = protocol.load("ci", workdir / "protocol")
+    return [c["id"] for s in proto.studies for c in proto.contrasts(s)]
+
+
+def test_report_files_exist(ci_run):
+    for path in (layout.REPORT, layout.REPORT_HTML):
+        assert (ci_run / path).stat().st_size > 0, path
+    tables = {p.name for p in (ci_run / layout.REPORT_TABLES).glob("*.tex")}
+    assert {"contrasts.tex", "claims.tex", "runs.tex", "exclusions.tex", "design.tex",
+            "static_authority_ci_static.tex"} <= tables
+    figures = {p.name for p in (ci_run / layout.REPORT_FIGURES).glob("*.png")}
+    assert figures == {"outcome_rates.png", "stroke_traces.png"}
+    for name in figures:
+        assert (ci_run / layout.REPORT_FIGURES / name).read_bytes()[:4] == b"\x89PNG"
+    text = (ci_run / layout.REPORT).read_text()
+    assert text.index("## Provenance") < text.index("## Deviations")
+    for skipped in ("speed_ladder", "cross_geometry", "mechanism_ladder"):
+        assert f"Skipped `{skipped}`" in text
+
+
+def test_every_contrast_appears_exactly_once(ci_run):
+    section = _section((ci_run / layout.REPORT).read_text(), "Contrasts")
+    tex = (ci_run / layout.REPORT_TABLES / "contrasts.tex").read_text()
+    ids = _contrast_ids(ci_run)
+    assert ids
+    header = next(line for line in section.splitlines() if line.startswith("| study | id |"))
+    rows = [line for line in section.splitlines() if line.startswith("| ci_")]
+    assert len(rows) == len(ids)
+    for cid in ids:
+        assert sum(f"| {cid} |" in line for line in rows) == 1, cid
+        assert sum(cid.replace("_", r"\_") in line for line in tex.splitlines()) == 1, cid
+        row = next(line for line in rows if f"| {cid} |" in line)
+        assert row.count(" | ") == header.count(" | ")        # one cell per column
+
+
+def test_claims_table_has_one_row_per_paper_claim_with_a_verdict(ci_run):
+    paper = yaml.safe_load((ci_run / "protocol" / "paper.yaml").read_text())["claims"]
+    section = _section((ci_run / layout.REPORT).read_text(), "Paper claims")
+    lines = section.splitlines()
+    header = next(line for line in lines if line.startswith("| claim |"))
+    columns = [c.strip() for c in header.strip("|").split("|")]
+    rows = [[c.strip() for c in line.strip("|").split(" | ")]
+            for line in lines[lines.index(header) + 2:] if line.startswith("| ")]
+    assert [r[0] for r in rows] == [c["id"] for c in paper]
+    verdicts = {r[0]: r[columns.index("verdict")] for r in rows}
+    assert set(verdicts.values()) <= set(claims.VERDICTS)
+    assert verdicts["static_pitch"] == claims.DESCRIPTIVE            # ci_static has nose_up
+    assert verdicts["boundary_40_13"] == claims.NOT_RUN
+
+
+def test_html_is_self_contained(ci_run):
+    page = (ci_run / layout.REPORT_HTML).read_text()
+    assert not re.search(r"https?://|<link|<script|@import|url\(", page)
+    sources = re.findall(r'src="([^"]*)"', page)
+    assert len(sources) == 2 and all(s.startswith("data:image/png;base64,") for s in sources)
+    assert all(cid in page for cid in _contrast_ids(ci_run))
+
+
+def test_snakemake_report_with_captions(ci_run):
+    snakemake(ci_run, "--report", "results/report/snakemake.html")
+    page = (ci_run / "results" / "report" / "snakemake.html").read_text()
+    assert "outcome_rates" in page and "Wilson" in page

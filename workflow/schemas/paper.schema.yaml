@@ -1,0 +1,59 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+title: headline claims of the paper (protocol/paper.yaml)
+description: >
+  Each headline claim of the paper (Sec. V, Table I, Figs. 3-6) with the paper's numbers,
+  the contrasts of this protocol that test it (none: not tested by any profile yet) or a
+  descriptive summary the report computes. The report gives each claim a verdict
+  (pipeline/report/claims.py). A claim with a summary lists no contrasts.
+type: object
+additionalProperties: false
+required: [claims]
+$defs:
+  id: {type: string, pattern: "^[a-z][a-z0-9_]*$", maxLength: 64}
+  text: {type: string, minLength: 1}
+properties:
+  claims:
+    type: array
+    minItems: 1
+    items:
+      type: object
+      additionalProperties: false
+      required: [id, section, claim, paper, contrasts]
+      properties:
+        id: {$ref: "#/$defs/id"}
+        section: {$ref: "#/$defs/text", description: "where the paper states it, e.g. Sec. V-A, Fig. 5(a)"}
+        claim: {$ref: "#/$defs/text"}
+        paper: {$ref: "#/$defs/text", description: the paper's numbers}
+        contrasts:
+          description: contrast ids (protocol/claims/*.yaml) that test the claim
+          type: array
+          uniqueItems: true
+          items: {$ref: "#/$defs/id"}
+        expected_sign:
+          description: the paper's sign of arm_a - arm_b of the listed contrasts
+          enum: [-1, 1]
+        summary:
+          description: a descriptive quantity the report computes instead of a contrast
+          oneOf:
+            - type: object
+              additionalProperties: false
+              required: [kind, quantity, controllers]
+              properties:
+                kind: {const: static_authority}
+                quantity: {enum: [ride_height_change_cm, pitch_change_deg]}
+                controllers:
+                  type: array
+                  minItems: 1
+                  items: {$ref: "#/$defs/id"}
+            - type: object
+              additionalProperties: false
+              required: [kind, airborne]
+              properties:
+                kind: {const: hard_limit_audit}
+                airborne:
+                  description: airborne laws (controllers.yaml `airborne`) whose runs count
+                  type: array
+                  minItems: 1
+                  items: {enum: [none, dart, dart_unguarded]}
+      if: {required: [summary]}
+      then: {properties: {contrasts: {maxItems: 0}}}
