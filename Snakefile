@@ -41,3 +41,4 @@ rule all:
     localrule: True
     input:
         layout.REPORT,
+        layout.REPORT_HTML,
