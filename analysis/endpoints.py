@@ -224,22 +224,27 @@ def find_events(trace: pd.DataFrame, face_start_x_m: float,
 
 # ------------------------------------------------------------------ pieces
 def timebase_check(vz_massavg: np.ndarray, start: int, end: int,
-                   params: EndpointParams) -> tuple[bool, float]:
+                   params: EndpointParams, aero_dvz: np.ndarray | None = None
+                   ) -> tuple[bool, float]:
     """Ballistic time-base check (SPEC §8): Δt_eff = Δv_z / (g N_steps).
 
     Over steps start..end (free flight), N_steps = end − start and
-    Δt_eff = (v_z[start] − v_z[end]) / (g N_steps) must equal the control period within
-    ``timebase_rtol`` (relative). Returns ``(ok, dt_eff)``; when N_steps is below
-    ``min_ballistic_steps`` or the velocities are not finite the check is not applicable
-    and ``(True, nan)`` is returned.
+    Δt_eff = (v_z[start] − v_z[end] + A[end] − A[start]) / (g N_steps) must equal the
+    control period within ``timebase_rtol`` (relative). A is the trace's
+    ``aero_dvz_mps``: the platform's modelled aerodynamic impulse per unit mass
+    (physics.aero, docs/platform.md), so that a flight slowed by drag is not mistaken for
+    a broken time base; without it (A = 0) this is SPEC §8's drag-free formula. Returns
+    ``(ok, dt_eff)``; when N_steps is below ``min_ballistic_steps`` or the velocities are
+    not finite the check is not applicable and ``(True, nan)`` is returned.
     """
     n_steps = end - start
     if n_steps < params.min_ballistic_steps:
         return True, math.nan
     v0, v1 = float(vz_massavg[start]), float(vz_massavg[end])
-    if not (math.isfinite(v0) and math.isfinite(v1)):
+    drag = 0.0 if aero_dvz is None else float(aero_dvz[end] - aero_dvz[start])
+    if not (math.isfinite(v0) and math.isfinite(v1) and math.isfinite(drag)):
         return True, math.nan
-    dt_eff = (v0 - v1) / (params.g_mps2 * n_steps)
+    dt_eff = (v0 - v1 + drag) / (params.g_mps2 * n_steps)
     ok = abs(dt_eff - params.control_period_s) <= params.timebase_rtol * params.control_period_s
     return bool(ok), dt_eff
 
@@ -379,7 +384,9 @@ def run_endpoints(trace: pd.DataFrame, record, params=None) -> dict:
 
     # time base over the ballistic phase
     if liftoff:
-        ok, dt_eff = timebase_check(vz, ev.liftoff, ev.ballistic_end, p)
+        aero = (trace["aero_dvz_mps"].to_numpy(dtype=float)
+                if "aero_dvz_mps" in trace.columns else None)
+        ok, dt_eff = timebase_check(vz, ev.liftoff, ev.ballistic_end, p, aero)
     else:
         ok, dt_eff = True, nan
     out["timebase_ok"] = ok

@@ -2,7 +2,8 @@
 
 One trace row per 10 ms control step: the state at ``t_s`` and the commands computed at
 ``t_s`` and held over the following step.  Positions and velocities are the chassis COM's
-(the URDF base); ``vz_massavg_mps`` aggregates all links.
+(the URDF base); ``vz_massavg_mps`` aggregates all links; ``aero_dvz_mps`` is the
+vertical aerodynamic impulse per unit of total mass since the start (sim.physics.aero).
 """
 
 from __future__ import annotations
@@ -15,8 +16,8 @@ from sim.vehicle import CORNERS
 from sim.world import State
 
 COLUMNS = ("t_s", "phase", "x_m", "y_m", "z_m", "vx_mps", "vy_mps", "vz_mps", "vz_massavg_mps",
-           "pitch_rad", "pitch_rate_radps", "roll_rad", "roll_rate_radps", "yaw_rad",
-           "yaw_rate_radps", "contact_body",
+           "aero_dvz_mps", "pitch_rad", "pitch_rate_radps", "roll_rad", "roll_rate_radps",
+           "yaw_rad", "yaw_rate_radps", "contact_body",
            *(f"{name}_{c}" for c in CORNERS for name in (
                "wheel_speed_radps", "wheel_torque_nm", "stroke_m", "stroke_cmd", "element_u",
                "contact")))
@@ -57,7 +58,7 @@ class Trace:
             "t_s": t, "phase": phase,
             "x_m": s.pos[0], "y_m": s.pos[1], "z_m": s.pos[2],
             "vx_mps": s.vel[0], "vy_mps": s.vel[1], "vz_mps": s.vel[2],
-            "vz_massavg_mps": s.vz_massavg,
+            "vz_massavg_mps": s.vz_massavg, "aero_dvz_mps": s.aero_dvz,
             "pitch_rad": s.pitch, "pitch_rate_radps": s.pitch_rate,
             "roll_rad": s.roll, "roll_rate_radps": s.roll_rate,
             "yaw_rad": s.yaw, "yaw_rate_radps": s.yaw_rate,

@@ -50,6 +50,7 @@ class State:
     wheel_speed: tuple[float, ...]   # wheel spin relative to the hub (rad/s, + rolls forward)
     wheel_pos: tuple[tuple[float, float, float], ...]
     vz_massavg: float            # Σ m_i v_z,i / Σ m_i over all links (SPEC §3)
+    aero_dvz: float              # ∫ F_z,aero dt / Σ m_i since placing (m/s; 0 without aero)
     contact: tuple[bool, ...]    # per wheel, by the SPEC §1 rule
     contact_body: bool           # chassis box touching
 
@@ -117,6 +118,8 @@ class World:
         self.link_masses = [pb.getDynamicsInfo(self.body, j, physicsClientId=cid)[0]
                             for j in self.all_joints]
         self.base_mass = pb.getDynamicsInfo(self.body, -1, physicsClientId=cid)[0]
+        self.total_mass = self.base_mass + sum(self.link_masses)
+        self.aero_dvz = 0.0
         for link in (-1, *self.all_joints):
             pb.changeDynamics(self.body, link, linearDamping=0.0, angularDamping=0.0,
                               maxJointVelocity=1000.0, restitution=0.0, rollingFriction=0.0,
@@ -154,6 +157,7 @@ class World:
             pb.resetJointState(self.body, self.wheel_joints[i], 0.0, speed / v.wheel_radius,
                                physicsClientId=self.client)
         self.tyre_slide = [[0.0, 0.0] for _ in CORNERS]
+        self.aero_dvz = 0.0
 
     def step(self, wheel_torque: list[float], u_cmd: list[float]) -> None:
         """One control step: ``substeps`` physics steps, each with the element slewed toward
@@ -270,6 +274,7 @@ class World:
         x_cp = p.centre_of_pressure_x_m
         at = (pos[0] + r[0] * x_cp, pos[1] + r[3] * x_cp, pos[2] + r[6] * x_cp)
         pb.applyExternalForce(body, -1, fw, at, pb.WORLD_FRAME, physicsClientId=cid)
+        self.aero_dvz += fw[2] * self.dt / self.total_mass
 
     def state(self) -> State:
         """Read the state after the last step (SPEC §3 quantities)."""
@@ -287,7 +292,7 @@ class World:
         vz_sum = self.base_mass * vel[2]
         for m, link in zip(self.link_masses, links, strict=True):
             vz_sum += m * link[6][2]
-        total = self.base_mass + sum(self.link_masses)
+        total = self.total_mass
         touching = set()
         for pt in pb.getContactPoints(bodyA=body, physicsClientId=cid):
             if pt[8] <= 0.0 or pt[9] > 0.0:
@@ -300,6 +305,7 @@ class World:
             wheel_speed=tuple(joints[4 + i][1] for i in range(4)),
             wheel_pos=tuple(links[4 + i][0] for i in range(4)),
             vz_massavg=vz_sum / total,
+            aero_dvz=self.aero_dvz,
             contact=tuple(self.wheel_joints[i] in touching or self.tyre_contact[i]
                           for i in range(4)),
             contact_body=-1 in touching,

@@ -35,3 +35,17 @@ def test_aero_lowers_speed_distance_and_pitch_rate(run_cached):
     assert on["takeoff_v_mps"] < off["takeoff_v_mps"]
     assert dist_on < dist_off
     assert rate_on < rate_off                               # nose-down in-flight moment
+
+
+def test_aero_flight_passes_the_time_base_check(run_cached):
+    """With aero on, the preset flight at 35°/13 read Δt_eff = 9.857 ms by the drag-free
+    formula (1.43 % off: excluded); with the logged aero impulse it is the 10 ms period."""
+    from analysis.endpoints import run_endpoints
+
+    run = run_cached(jump_spec(action="static"))
+    assert run.trace.aero_dvz_mps.abs().max() > 0.01
+    out = run_endpoints(run.trace, run.events)
+    assert out["timebase_ok"]
+    assert out["dt_eff_s"] == pytest.approx(0.01, rel=0.002)
+    off = run_cached(jump_spec(action="static", vehicle=AERO_OFF))
+    assert (off.trace.aero_dvz_mps == 0.0).all()
