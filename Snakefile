@@ -24,7 +24,9 @@ include: "workflow/rules/common.smk"
 include: "workflow/rules/protocol.smk"
 include: "workflow/rules/sessions.smk"
 include: "workflow/rules/endpoints.smk"
+include: "workflow/rules/calibrate.smk"
 include: "workflow/rules/effects.smk"
+include: "workflow/rules/decisions.smk"
 include: "workflow/rules/report.smk"
 
 
@@ -33,3 +35,6 @@ rule all:
     localrule: True
     input:
         layout.REPORT,
+        expand(layout.CALIBRATION_TABLE, study=PROTOCOL.calibration_studies,
+               table=calibration.TABLES),
+        expand(layout.STUDY_DECISIONS, study=PROTOCOL.selector_studies),

@@ -4,8 +4,12 @@
     python -m pipeline check   --profile P [--out results/protocol/P.check.json]
     python -m pipeline spec    --profile P --study S --condition C --session N --out F.json
     python -m pipeline runs    --profile P --study S --out results/S/runs.parquet
+    python -m pipeline calibrate --profile P --study S --runs results/S/runs.parquet
+                               --calmap F --outcome F --baseline F
     python -m pipeline effects --profile P --study S --runs results/S/runs.parquet
                                --out results/S/effects.parquet
+    python -m pipeline decisions --profile P --study S --runs results/S/runs.parquet
+                               --out results/S/decisions.parquet
     python -m pipeline report  --profile P --out results/report.md
 
 Every command except ``freeze`` loads the profile, validates it and refuses to run
@@ -20,7 +24,17 @@ from pathlib import Path
 
 import pyarrow.parquet as pq
 
-from pipeline import design, expand, freeze, protocol, provenance, report, tables
+from pipeline import (
+    calibration,
+    design,
+    embedding,
+    expand,
+    freeze,
+    protocol,
+    provenance,
+    report,
+    tables,
+)
 from pipeline.errors import ProtocolError
 
 
@@ -57,19 +71,49 @@ def cmd_check(args) -> None:
     print(f"{proto.profile}: valid and frozen, protocol_sha256 {proto.sha256}")
 
 
+def _upstream(prov: dict) -> dict:
+    """Provenance items an output inherits from its input table: the session seeds and,
+    for a selector study, the calibration tables' hashes."""
+    keys = ("session_seeds", "calibration")
+    return {k: prov[k] for k in keys if k in prov}
+
+
 def cmd_spec(args) -> None:
     """Write the session spec JSON of one (study, condition, session)."""
     proto = _frozen(args)
-    prov = provenance.make(proto)
+    extra, tables_rows = {}, None
+    if args.study in proto.selector_studies:
+        tables_rows, extra["calibration"] = embedding.load(proto, args.study)
+    prov = provenance.make(proto, **extra)
     _write_json(args.out, expand.session_spec(proto, args.study, args.condition, args.session,
-                                              prov))
+                                              prov, tables_rows))
 
 
 def cmd_runs(args) -> None:
     """Assemble the run table of a study (records, endpoints, gate flags)."""
     proto = _frozen(args)
     frame, extra = tables.run_table(proto, args.study)
+    recorded = extra.pop("calibration")
+    if args.study in proto.selector_studies:
+        extra["calibration"] = embedding.check_sessions(proto, args.study, recorded)
     provenance.write_table(frame, args.out, provenance.make(proto, study=args.study, **extra))
+
+
+def cmd_calibrate(args) -> None:
+    """Build the calibration tables (calmap, outcome, baseline) of a calibration study."""
+    proto = _frozen(args)
+    if args.study not in proto.calibration_studies:
+        raise ProtocolError(proto.path(f"studies/{args.study}.yaml"), "calibration",
+                            "not a calibration study", f"'{args.study}'")
+    prov = tables.check_same_protocol(Path(args.runs), proto)
+    runs, excluded = calibration.calibration_runs(proto, args.study,
+                                                  pq.read_table(args.runs).to_pandas())
+    for table in calibration.TABLES:
+        frame = calibration.build(proto, args.study, runs, table)
+        provenance.write_table(frame, getattr(args, table), provenance.make(
+            proto, study=args.study, **_upstream(prov), table=table,
+            table_sha256=calibration.digest(frame), runs_used=len(runs),
+            runs_excluded_timebase=excluded, **proto.studies[args.study]["calibration"]))
 
 
 def cmd_effects(args) -> None:
@@ -79,8 +123,22 @@ def cmd_effects(args) -> None:
     runs = pq.read_table(args.runs).to_pandas()
     effects = tables.effects_table(proto, args.study, runs)
     provenance.write_table(effects, args.out, provenance.make(
-        proto, study=args.study, session_seeds=prov.get("session_seeds"),
+        proto, study=args.study, **_upstream(prov),
         bootstrap=proto.analysis["bootstrap"], alpha=proto.analysis["alpha"]))
+
+
+def cmd_decisions(args) -> None:
+    """Write decisions.parquet of a selector study: one row per selector request."""
+    from sim.records import decision_table
+
+    proto = _frozen(args)
+    if args.study not in proto.selector_studies:
+        raise ProtocolError(proto.path(f"studies/{args.study}.yaml"), "calibrated_by",
+                            "not a selector study", f"'{args.study}' has no selector arm")
+    prov = tables.check_same_protocol(Path(args.runs), proto)
+    frame = decision_table(pq.read_table(args.runs).to_pandas())
+    provenance.write_table(frame, args.out, provenance.make(proto, study=args.study,
+                                                            **_upstream(prov)))
 
 
 def cmd_report(args) -> None:
@@ -99,14 +157,18 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--reason", default="", help="why (recorded; required in spirit for "
                                                 "a re-freeze, which is a deviation)")
     p.set_defaults(func=cmd_freeze)
-    for name, func, extra in (("check", cmd_check, ()), ("spec", cmd_spec,
-                              ("study", "condition", "session")),
-                              ("runs", cmd_runs, ("study",)),
-                              ("effects", cmd_effects, ("study", "runs")),
-                              ("report", cmd_report, ())):
+    commands = (("check", cmd_check, ()),
+                ("spec", cmd_spec, ("study", "condition", "session")),
+                ("runs", cmd_runs, ("study",)),
+                ("calibrate", cmd_calibrate, ("study", "runs", *calibration.TABLES)),
+                ("effects", cmd_effects, ("study", "runs")),
+                ("decisions", cmd_decisions, ("study", "runs")),
+                ("report", cmd_report, ()))
+    for name, func, extra in commands:
         p = sub.add_parser(name, help=(func.__doc__ or name))
         p.add_argument("--profile", required=True)
-        p.add_argument("--out", type=Path, required=name != "check")
+        if name != "calibrate":
+            p.add_argument("--out", type=Path, required=name != "check")
         for arg in extra:
             p.add_argument(f"--{arg}", required=True, type=int if arg == "session" else str)
         p.set_defaults(func=func)

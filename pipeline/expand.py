@@ -2,7 +2,7 @@
 
 from typing import Any
 
-from pipeline import platform, seeds
+from pipeline import embedding, platform, seeds
 from pipeline.errors import ProtocolError
 
 
@@ -11,9 +11,29 @@ def run_id(study: str, condition: str, session: int, pair: int, arm: str) -> str
     return f"{study}/{condition}/s{session:02d}/p{pair}/{arm}"
 
 
+def controller_of(protocol, study_id: str, arm: dict, condition: dict,
+                  calibration: dict[str, list[dict]] | None) -> dict[str, Any]:
+    """The run spec's ``controller`` of an arm: the named controller with the arm's params
+    deep-merged over its own; a selector's params completed with the condition's profile
+    class and the ``calibration`` tables (rows by table name) of that class."""
+    named = protocol.controllers[arm["controller"]]
+    params = platform.deep_merge(named.get("params", {}), arm.get("params", {}))
+    if named["action"] == "selector":
+        if calibration is None:
+            raise ValueError(f"arm '{arm['id']}' of study '{study_id}' is a selector: "
+                             "the calibration tables are required")
+        params["selector"] = embedding.selector_params(protocol, study_id, condition,
+                                                       params["selector"], calibration)
+    return {"action": named["action"], "airborne": named["airborne"],
+            "speed_gate": named["speed_gate"], "params": params}
+
+
 def session_spec(protocol, study_id: str, condition_id: str, session: int,
-                 provenance: dict[str, Any]) -> dict[str, Any]:
-    """Every run of one session, pair by pair, arms in their seeded order."""
+                 provenance: dict[str, Any],
+                 calibration: dict[str, list[dict]] | None = None) -> dict[str, Any]:
+    """Every run of one session, pair by pair, arms in their seeded order.
+
+    ``calibration``: the tables a selector study's arms embed (``embedding.load``)."""
     study = protocol.studies.get(study_id)
     if study is None:
         raise ProtocolError(protocol.path(f"profiles/{protocol.profile}.yaml"), "studies",
@@ -35,22 +55,19 @@ def session_spec(protocol, study_id: str, condition_id: str, session: int,
                                        condition.get("terrain_overrides"))
     vehicle = platform.resolve_vehicle(protocol.vehicle, study.get("vehicle_overrides"))
     arms = {a["id"]: a for a in study["arms"]}
+    controllers = {arm_id: controller_of(protocol, study_id, arm, condition, calibration)
+                   for arm_id, arm in arms.items()}
     runs = []
     for pair in range(1, study["pairs_per_session"] + 1):
         nuisance = {**session_noise, **seeds.pair_nuisance(model, entropy, pair)}
         for order, arm_id in enumerate(seeds.arm_order(list(arms), entropy, pair)):
-            named = protocol.controllers[arms[arm_id]["controller"]]
-            controller = {"action": named["action"], "airborne": named["airborne"],
-                          "speed_gate": named["speed_gate"],
-                          "params": {**named.get("params", {}),
-                                     **arms[arm_id].get("params", {})}}
             runs.append({
                 "run_id": run_id(study_id, condition_id, session, pair, arm_id),
                 "meta": {"study": study_id, "condition": condition_id, "session": session,
                          "pair": pair, "arm": arm_id, "order": order},
                 "terrain": terrain,
                 "entry_speed_mps": condition["entry_speed_mps"],
-                "controller": controller,
+                "controller": controllers[arm_id],
                 "vehicle": vehicle,
                 "nuisance": nuisance,
                 "timeout_s": study["timeout_s"],

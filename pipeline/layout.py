@@ -9,6 +9,8 @@ SESSION_TRACE = (f"{RESULTS}/traces/study={{study}}/condition={{condition}}/"
                  f"session={{session}}/part-0.parquet")
 STUDY_RUNS = f"{RESULTS}/{{study}}/runs.parquet"
 STUDY_EFFECTS = f"{RESULTS}/{{study}}/effects.parquet"
+STUDY_DECISIONS = f"{RESULTS}/{{study}}/decisions.parquet"
+CALIBRATION_TABLE = f"{RESULTS}/{{study}}/{{table}}.parquet"
 REPORT = f"{RESULTS}/report.md"
 LOGS = f"{RESULTS}/logs"
 

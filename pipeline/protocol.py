@@ -132,6 +132,16 @@ class Protocol:
         return {s: self.documents[f"studies/{s}.yaml"] for s in self.profile_doc["studies"]}
 
     @property
+    def calibration_studies(self) -> list[str]:
+        """Selected studies with a ``calibration`` block, in profile order."""
+        return [s for s, doc in self.studies.items() if "calibration" in doc]
+
+    @property
+    def selector_studies(self) -> list[str]:
+        """Selected studies whose selector arms embed a calibration (``calibrated_by``)."""
+        return [s for s, doc in self.studies.items() if "calibrated_by" in doc]
+
+    @property
     def families(self) -> dict[str, dict]:
         """Selected claim families by id, in profile order."""
         return {c: self.documents[f"claims/{c}.yaml"] for c in self.profile_doc["claims"]}

@@ -3,11 +3,14 @@
 import copy
 from collections import Counter
 
-from pipeline import platform
+from pipeline import calibration, platform
 from pipeline.errors import ProtocolError
 
 MIN_SESSIONS = 2
 MIN_PAIRS = 1
+CALIBRATION_ACTIONS = ("neutral", "static", "timed")
+"""Ground actions of calibration arms: the DART arm (neutral) and the forced presets."""
+DART_LAWS = ("dart", "dart_unguarded")
 
 
 def _unique(items: list[dict], key: str, file: str, where: str) -> None:
@@ -84,6 +87,139 @@ def check_overrides(protocol, study_id: str) -> None:
             revalidate(terrain, "terrain", f"conditions[{index}].terrain_overrides")
 
 
+def check_controllers(protocol) -> None:
+    """Only a selector controller takes ``params.selector`` (the schema checks its keys)."""
+    for name, controller in protocol.controllers.items():
+        if controller["action"] != "selector" and "selector" in controller.get("params", {}):
+            raise ProtocolError(protocol.path("controllers.yaml"),
+                                f"controllers.{name}.params.selector",
+                                "only a selector controller takes selector params",
+                                f"action is '{controller['action']}'")
+
+
+def check_seeds(protocol) -> None:
+    """Every study of a profile has its own seed, so that no two studies (in particular a
+    calibration study and the studies it calibrates) share a session seed stream, even
+    under a renaming of studies or conditions."""
+    seen: dict[int, str] = {}
+    for study_id, study in protocol.studies.items():
+        if study["seed"] in seen:
+            raise ProtocolError(protocol.path(f"studies/{study_id}.yaml"), "seed",
+                                "duplicate study seed",
+                                f"{study['seed']} is also the seed of study "
+                                f"'{seen[study['seed']]}'")
+        seen[study["seed"]] = study_id
+
+
+def check_calibration(protocol, study_id: str) -> None:
+    """A calibration study: classed terrains, distinct points with a ramp angle, and arms
+    that are one DART (neutral) arm plus distinct forced presets, all flying DART."""
+    rel = f"studies/{study_id}.yaml"
+    file = protocol.path(rel)
+    study = protocol.documents[rel]
+    classes = study["calibration"]["profile_classes"]
+    terrains = platform.terrain_profiles(protocol.terrain)
+    for name in classes:
+        if name not in terrains:
+            raise ProtocolError(file, f"calibration.profile_classes.{name}", "unknown terrain",
+                                f"'{name}' is not in {protocol.path('terrain.yaml')}")
+    seen: dict[tuple, str] = {}
+    for index, condition in enumerate(study["conditions"]):
+        point = calibration.point(protocol, classes, condition)
+        if point["profile_class"] is None:
+            raise ProtocolError(file, f"conditions[{index}].terrain",
+                                "terrain has no profile class",
+                                f"'{condition['terrain']}' is not in "
+                                "calibration.profile_classes")
+        if point["angle_deg"] is None:
+            raise ProtocolError(file, f"conditions[{index}].terrain",
+                                "a calibration point needs a ramp angle",
+                                f"terrain '{condition['terrain']}' has angle_deg null")
+        key = tuple(point.values())
+        if key in seen:
+            raise ProtocolError(file, f"conditions[{index}]", "duplicate calibration point",
+                                f"{key} is also the point of condition '{seen[key]}'")
+        seen[key] = condition["id"]
+    actions: dict[str, str] = {}
+    for index, arm in enumerate(study["arms"]):
+        controller = protocol.controllers[arm["controller"]]
+        where, name = f"arms[{index}].controller", arm["controller"]
+        if controller["action"] not in CALIBRATION_ACTIONS:
+            raise ProtocolError(file, where, "calibration arms are neutral or a forced preset",
+                                f"'{name}' has action '{controller['action']}' (allowed: "
+                                f"{', '.join(CALIBRATION_ACTIONS)})")
+        if controller["airborne"] not in DART_LAWS:
+            raise ProtocolError(file, where, "calibration arms fly the DART airborne law",
+                                f"'{name}' has airborne '{controller['airborne']}'")
+        if controller["speed_gate"]:
+            raise ProtocolError(file, where, "calibration arms run without the speed gate",
+                                f"'{name}': the point is the commanded entry speed")
+        if controller["action"] in actions:
+            raise ProtocolError(file, where, "duplicate calibration action",
+                                f"'{controller['action']}' is also the action of arm "
+                                f"'{actions[controller['action']]}'")
+        actions[controller["action"]] = arm["id"]
+    if "neutral" not in actions:
+        raise ProtocolError(file, "arms", "a calibration study needs a neutral (DART) arm",
+                            "it is the reference arm of every calibration pair")
+
+
+def check_selector_study(protocol, study_id: str) -> None:
+    """Selector arms need ``calibrated_by`` (and it needs one): a calibration study of the
+    profile that classes every condition's terrain; an arm's merged selector params must
+    still satisfy the controllers schema."""
+    from pipeline import protocol as loader
+
+    rel = f"studies/{study_id}.yaml"
+    file = protocol.path(rel)
+    study = protocol.documents[rel]
+    selector_arms = [i for i, arm in enumerate(study["arms"])
+                     if protocol.controllers[arm["controller"]]["action"] == "selector"]
+    calibration_id = study.get("calibrated_by")
+    if calibration_id is None:
+        if selector_arms:
+            raise ProtocolError(file, "calibrated_by", "required: the study has a selector arm",
+                                f"arm '{study['arms'][selector_arms[0]]['id']}' embeds the "
+                                "tables of a calibration study")
+        return
+    if not selector_arms:
+        raise ProtocolError(file, "calibrated_by", "the study has no selector arm",
+                            "remove calibrated_by or add an arm with a selector controller")
+    if "calibration" not in protocol.studies.get(calibration_id, {}):
+        raise ProtocolError(file, "calibrated_by", "unknown calibration study",
+                            f"'{calibration_id}' is not a calibration study of profile "
+                            f"'{protocol.profile}'")
+    classes = protocol.studies[calibration_id]["calibration"]["profile_classes"]
+    calibrated = {p["profile_class"] for p in calibration.points(protocol,
+                                                                 calibration_id).values()}
+    for index, condition in enumerate(study["conditions"]):
+        cls = classes.get(condition["terrain"])
+        if cls is None:
+            raise ProtocolError(file, f"conditions[{index}].terrain",
+                                "terrain has no profile class",
+                                f"'{condition['terrain']}' is not in calibration."
+                                f"profile_classes of study '{calibration_id}'")
+        if cls not in calibrated:
+            raise ProtocolError(file, f"conditions[{index}].terrain",
+                                "profile class not calibrated",
+                                f"no condition of study '{calibration_id}' is of class '{cls}'")
+    schema = loader.load_schema("controllers")
+    selector_schema = {"$defs": schema["$defs"], "$ref": "#/$defs/selector"}
+    for index in selector_arms:
+        arm = study["arms"][index]
+        if "params" not in arm:
+            continue
+        named = protocol.controllers[arm["controller"]]
+        merged = platform.deep_merge(named.get("params", {}), arm["params"])
+        try:
+            loader.validate(merged.get("selector"), selector_schema, file)
+        except ProtocolError as exc:
+            field = f"arms[{index}].params.selector" + (f".{exc.field}" if exc.field else "")
+            raise ProtocolError(file, field, exc.rule,
+                                f"{exc.detail} (merged over controller '{arm['controller']}')"
+                                ) from None
+
+
 def check_family(protocol, family_id: str, seen_contrasts: dict[str, str]) -> None:
     """References of one claim family: its study, conditions, arms and gate sets."""
     rel = f"claims/{family_id}.yaml"
@@ -134,9 +270,15 @@ def check(protocol) -> None:
     """Run every semantic rule; raise ``ProtocolError`` at the first violation."""
     _file_named(protocol, f"profiles/{protocol.profile}.yaml", "profile")
     check_control_period(protocol)
+    check_controllers(protocol)
     for study_id in protocol.profile_doc["studies"]:
         check_study(protocol, study_id)
         check_overrides(protocol, study_id)
+    check_seeds(protocol)
+    for study_id in protocol.calibration_studies:
+        check_calibration(protocol, study_id)
+    for study_id in protocol.profile_doc["studies"]:
+        check_selector_study(protocol, study_id)
     seen: dict[str, str] = {}
     for family_id in protocol.profile_doc["claims"]:
         check_family(protocol, family_id, seen)

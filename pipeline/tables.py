@@ -58,7 +58,9 @@ def gate_flags(row: dict[str, Any]) -> dict[str, bool]:
 
 
 def run_table(protocol, study_id: str) -> tuple[pd.DataFrame, dict[str, Any]]:
-    """One row per run of the study: record, endpoints, gate flags; and the session seeds.
+    """One row per run of the study: record, endpoints, gate flags; and the session seeds,
+    endpoint params and the ``calibration`` provenance entry of every session (None for a
+    study without a selector) by session runs path.
 
     Where sim's run record and ``run_endpoints`` share a name (``takeoff_v_mps``,
     ``first_contact_pitch_rad``, ...), the endpoint (computed from the trace) keeps the
@@ -68,7 +70,7 @@ def run_table(protocol, study_id: str) -> tuple[pd.DataFrame, dict[str, Any]]:
 
     study = protocol.studies[study_id]
     params = endpoint_params(protocol)
-    rows, seeds = [], {}
+    rows, seeds, calibrations = [], {}, {}
     for condition, session in layout.sessions_of(study):
         keys = {"study": study_id, "condition": condition, "session": session}
         runs_path = Path(layout.SESSION_RUNS.format(**keys))
@@ -76,6 +78,7 @@ def run_table(protocol, study_id: str) -> tuple[pd.DataFrame, dict[str, Any]]:
         prov = check_same_protocol(runs_path, protocol)
         check_same_protocol(trace_path, protocol)
         seeds[f"{condition}/{session}"] = prov.get("seeds", {}).get("session_seed")
+        calibrations[str(runs_path)] = prov.get("calibration")
         records = pq.read_table(runs_path).to_pandas()
         traces = pq.read_table(trace_path).to_pandas()
         by_run = {rid: t.drop(columns="run_id").reset_index(drop=True)
@@ -90,7 +93,8 @@ def run_table(protocol, study_id: str) -> tuple[pd.DataFrame, dict[str, Any]]:
                    **endpoints}
             rows.append({**row, **gate_flags(row)})
     frame = pd.DataFrame(rows).sort_values(SORT_KEYS, kind="stable").reset_index(drop=True)
-    return frame, {"session_seeds": seeds, "endpoint_params": params}
+    return frame, {"session_seeds": seeds, "endpoint_params": params,
+                   "calibration": calibrations}
 
 
 def effects_table(protocol, study_id: str, runs: pd.DataFrame) -> pd.DataFrame:

@@ -1,6 +1,8 @@
 # Named controllers (the run spec's `controller`, docs/interfaces.md §1), schema
 # controllers.schema.yaml. params are merged over vehicle.yaml controller_defaults by sim;
-# an arm may override params. The DART-S selector is not available yet.
+# an arm's params are deep-merged over the controller's. A selector's params.selector is
+# completed by the pipeline with the profile class and the calibration tables of the
+# study's calibration (docs/pipeline.md §1, docs/selector.md §6).
 controllers:
   neutral:
     description: u = 0, wheels coast in the air (natural jump)
@@ -41,3 +43,42 @@ controllers:
     airborne: dart
     speed_gate: false
     params: {preset_u: [1.0, 1.0, -1.0, -1.0]}
+  timed_dart:
+    description: timed preset (confirmed t_lead 0.35 s, vehicle.yaml defaults), then DART
+    action: timed
+    airborne: dart
+    speed_gate: false
+  # DART-S (SPEC §6): the selector picks neutral / static / timed at the latch, DART flies.
+  # delta_angle_deg / delta_speed_mps = the perturbation-audit bounds (SPEC §11: ±0.5°,
+  # ±0.2 m/s); n_min = 2 m/s² (SPEC §6, R = 35 m ladder; g cos α on a tabletop is far above).
+  dart_s:
+    description: DART-S, joint rule (outcome evidence and interval screen), then DART
+    action: selector
+    airborne: dart
+    speed_gate: false
+    params:
+      selector: {variant: joint, delta_angle_deg: 0.5, delta_speed_mps: 0.2, n_min_mps2: 2.0}
+  dart_s_outcome_only:
+    description: DART-S factorial arm, outcome evidence only (no reachability screen)
+    action: selector
+    airborne: dart
+    speed_gate: false
+    params:
+      selector: {variant: outcome_only, delta_angle_deg: 0.5, delta_speed_mps: 0.2,
+                 n_min_mps2: 2.0}
+  dart_s_budget_only:
+    description: DART-S factorial arm, interval screen crediting only the wheel-budget shift
+    action: selector
+    airborne: dart
+    speed_gate: false
+    params:
+      selector: {variant: budget_only, delta_angle_deg: 0.5, delta_speed_mps: 0.2,
+                 n_min_mps2: 2.0}
+  dart_s_state_only:
+    description: DART-S factorial arm, interval screen crediting only the attitude shift
+    action: selector
+    airborne: dart
+    speed_gate: false
+    params:
+      selector: {variant: state_only, delta_angle_deg: 0.5, delta_speed_mps: 0.2,
+                 n_min_mps2: 2.0}

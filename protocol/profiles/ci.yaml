@@ -1,5 +1,7 @@
 # Tiny profile for the workflow tests and CI: every stage, a few seconds of simulation.
 profile: ci
-description: two sessions x one pair of short flat-ground settle runs and of a small jump
-studies: [ci_static, ci_jump]
-claims: [ci_static, ci_jump]
+description: >
+  two sessions x one pair of short flat-ground settle runs, of a small jump, of its
+  calibration and of DART versus DART-S on that calibration
+studies: [ci_static, ci_jump, ci_calibration, ci_selector]
+claims: [ci_static, ci_jump, ci_selector]

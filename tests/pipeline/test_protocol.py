@@ -60,7 +60,7 @@ def test_unknown_study_in_profile(protocol_dir):
     edit_yaml(protocol_dir / "profiles" / "ci.yaml", lambda d: d["studies"].append("nope"))
     err = _refused(protocol_dir)
     assert err.file.endswith("profiles/ci.yaml")
-    assert (err.field, err.rule) == ("studies[2]", "unknown study")
+    assert (err.field, err.rule) == ("studies[4]", "unknown study")
 
 
 def test_unknown_controller(protocol_dir):
@@ -71,7 +71,7 @@ def test_unknown_controller(protocol_dir):
 
 def test_controller_action_not_available(protocol_dir):
     edit_yaml(protocol_dir / "controllers.yaml",
-              lambda d: d["controllers"]["neutral"].update(action="selector"))
+              lambda d: d["controllers"]["neutral"].update(action="warp"))
     err = _refused(protocol_dir)
     assert err.file.endswith("controllers.yaml")
     assert err.field == "controllers.neutral.action"

@@ -12,8 +12,10 @@ from pathlib import Path
 import pyarrow.parquet as pq
 import pytest
 
-from pipeline import layout, protocol
-from pipeline.provenance import read_provenance
+from pipeline import calibration, layout, protocol
+from pipeline.provenance import read_provenance, write_table
+from sim.control.latch import selector_columns
+from sim.control.selector import audit_columns
 
 from .conftest import CI, SNAKEMAKE, make_workdir, mtimes, parquet_files, read_tables, snakemake
 
@@ -44,6 +46,9 @@ def test_outputs_exist_and_carry_the_frozen_hash(ci_run):
     expected = {p for key in _sessions(ci_run) for p in _session_files(*key)}
     expected |= {template.format(study=s) for s in studies
                  for template in (layout.STUDY_RUNS, layout.STUDY_EFFECTS)}
+    expected |= {layout.CALIBRATION_TABLE.format(study="ci_calibration", table=t)
+                 for t in calibration.TABLES}
+    expected |= {layout.STUDY_DECISIONS.format(study="ci_selector")}
     assert {str(p) for p in parquet_files(ci_run)} == expected
     for path in parquet_files(ci_run):
         prov = read_provenance(ci_run / path)
@@ -64,12 +69,78 @@ def test_outputs_exist_and_carry_the_frozen_hash(ci_run):
     assert sha in report and "ci_takeoff_pitch_preset_vs_natural" in report
 
 
+def _selector_outputs(workdir):
+    """Every output of the ci selector study: specs, session files, study tables."""
+    study = _protocol(workdir).studies["ci_selector"]
+    paths = [p for template in (layout.SPEC, layout.SESSION_RUNS, layout.SESSION_TRACE)
+             for p in layout.session_paths(template, "ci_selector", study)]
+    return paths + [t.format(study="ci_selector") for t in
+                    (layout.STUDY_RUNS, layout.STUDY_EFFECTS, layout.STUDY_DECISIONS)]
+
+
+def test_calibration_tables_are_built_and_their_hashes_reach_every_selector_output(ci_run):
+    hashes = {}
+    for table in calibration.TABLES:
+        path = ci_run / layout.CALIBRATION_TABLE.format(study="ci_calibration", table=table)
+        frame = pq.read_table(path).to_pandas()
+        prov = read_provenance(path)
+        assert len(frame) > 0 and prov["table"] == table
+        assert prov["table_sha256"] == calibration.digest(frame)
+        assert prov["runs_used"] == 12 and prov["runs_excluded_timebase"] == 0
+        hashes[table] = prov["table_sha256"]
+    expected = {"study": "ci_calibration", "sha256": hashes}
+    for path in _selector_outputs(ci_run):
+        if path.endswith(".json"):
+            spec = json.loads((ci_run / path).read_text())
+            assert spec["provenance"]["calibration"] == expected, path
+            selector = [r["controller"]["params"]["selector"] for r in spec["runs"]
+                        if r["controller"]["action"] == "selector"]
+            assert selector and selector[0]["calmap"] == calibration.records(
+                pq.read_table(ci_run / layout.CALIBRATION_TABLE.format(
+                    study="ci_calibration", table="calmap")).to_pandas())
+        else:
+            assert read_provenance(ci_run / path)["calibration"] == expected, path
+    jump = read_provenance(ci_run / layout.STUDY_RUNS.format(study="ci_jump"))
+    assert "calibration" not in jump
+
+
+def test_decisions_have_one_row_per_selector_request(ci_run):
+    runs = pq.read_table(ci_run / layout.STUDY_RUNS.format(study="ci_selector")).to_pandas()
+    decisions = pq.read_table(
+        ci_run / layout.STUDY_DECISIONS.format(study="ci_selector")).to_pandas()
+    requested = runs.loc[runs["controller_action"] == "selector", "run_id"]
+    assert len(requested) == 2 and list(decisions["run_id"]) == list(requested)
+    candidates = tuple(_protocol(ci_run).controllers["dart_s"]["params"]["selector"].get(
+        "candidates", ["static", "timed"]))
+    assert list(decisions.columns) == ["run_id", *selector_columns(candidates),
+                                       *audit_columns("realized")]
+    assert set(decisions["variant"]) == {"joint"}
+    assert decisions["baseline_reason"].eq("ok").all()
+    assert decisions["realized_theta0_rad"].notna().all()
+
+
+def test_changed_calibration_table_reruns_only_the_selector_study(ci_run, tmp_path):
+    workdir = make_workdir(tmp_path / "recalibrated")
+    shutil.copytree(ci_run / "results", workdir / "results")
+    path = workdir / layout.CALIBRATION_TABLE.format(study="ci_calibration", table="calmap")
+    frame = pq.read_table(path).to_pandas()
+    frame["d_theta0_rad"] += 0.01
+    write_table(frame, path, read_provenance(path))
+    before = mtimes(workdir)
+    snakemake(workdir)
+    after = mtimes(workdir)
+    changed = {p for p in before if after[p] != before[p]}
+    assert changed == {Path(p) for p in [*_selector_outputs(workdir), layout.REPORT]}
+    spec = json.loads((workdir / _selector_outputs(workdir)[0]).read_text())
+    assert spec["provenance"]["calibration"]["sha256"]["calmap"] == calibration.digest(frame)
+
+
 def test_traces_form_a_hive_partitioned_dataset(ci_run):
     import pyarrow.dataset as ds
 
     dataset = ds.dataset(ci_run / "results" / "traces", format="parquet", partitioning="hive")
     frame = dataset.to_table(columns=["run_id", "study", "condition", "session"]).to_pandas()
-    assert set(frame["study"]) == {"ci_static", "ci_jump"}
+    assert set(frame["study"]) == set(_protocol(ci_run).studies)
     assert (frame["run_id"].str.split("/").str[0] == frame["study"]).all()
     assert frame.groupby("run_id")["session"].nunique().max() == 1
 

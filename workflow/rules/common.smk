@@ -1,11 +1,12 @@
 """Helpers shared by the rules: interpreter, profile, paths, logs, input functions."""
 
 import math
+import re
 import shlex
 import sys
 from pathlib import Path
 
-from pipeline import layout
+from pipeline import calibration, layout
 
 # Jobs run with the Python of the environment running Snakemake (the venv of `make run`),
 # named by its prefix so that `snakemake`, `python -m snakemake` and `.venv/bin/python3`
@@ -42,3 +43,17 @@ def session_runtime_min(wildcards):
     study = PROTOCOL.studies[wildcards.study]
     runs = study["pairs_per_session"] * len(study["arms"])
     return 2 + math.ceil(runs * study["timeout_s"] * 0.2 / 60)
+
+
+def one_of(ids):
+    """Wildcard regex matching exactly ``ids`` (matching nothing if there are none)."""
+    return "|".join(re.escape(i) for i in ids) or "(?!)"
+
+
+def calibration_inputs(wildcards):
+    """Input function: the calibration tables a selector study's session specs embed
+    (none for a study without a selector arm)."""
+    calibration_id = PROTOCOL.studies[wildcards.study].get("calibrated_by")
+    if calibration_id is None:
+        return []
+    return expand(layout.CALIBRATION_TABLE, study=calibration_id, table=calibration.TABLES)

@@ -1,9 +1,14 @@
-"""Sessions: one session spec and one fresh `python -m sim` process per session."""
+"""Sessions: one session spec and one fresh `python -m sim` process per session.
+
+The spec of a selector study's session embeds its calibration study's tables, so it
+depends on them (calibrate.smk): a rebuilt table reruns the study from its specs on.
+"""
 
 
 rule session_spec:
     input:
         CHECK,
+        calibration=calibration_inputs,
     output:
         layout.SPEC,
     params:

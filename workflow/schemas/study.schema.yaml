@@ -28,6 +28,40 @@ properties:
   vehicle_overrides:
     type: object
     description: deep-merged over protocol/vehicle.yaml for every run of the study
+  calibration:
+    type: object
+    additionalProperties: false
+    required: [profile_classes, outcome_rule]
+    description: >
+      Makes this a calibration study (docs/pipeline.md section 1): its run table is turned
+      into calmap.parquet, outcome.parquet and baseline.parquet. Each condition is one
+      calibration point (profile class of its terrain, designed angle, entry speed); the
+      arms are the DART arm (neutral ground action) and forced presets, all with DART.
+    properties:
+      profile_classes:
+        type: object
+        minProperties: 1
+        propertyNames: {pattern: "^[a-z][a-z0-9_]*$"}
+        additionalProperties: {$ref: "#/$defs/id"}
+        description: >
+          terrain profile (protocol/terrain.yaml) -> ramp-profile class, the key of the
+          calibration tables; it covers the terrains of this study and of every study it
+          calibrates
+      outcome_rule:
+        type: object
+        additionalProperties: false
+        required: [min_success_difference, min_preset_rate]
+        description: >
+          a preset is eligible at a point iff k_preset - k_dart >= min_success_difference
+          and k_preset / n_preset >= min_preset_rate (post-touchdown criterion, SPEC §6)
+        properties:
+          min_success_difference: {type: integer}
+          min_preset_rate: {type: number, minimum: 0, maximum: 1}
+  calibrated_by:
+    $ref: "#/$defs/id"
+    description: >
+      the calibration study (of the same profile) whose tables the study's selector arms
+      embed; required exactly when the study has an arm whose controller is a selector
   conditions:
     type: array
     minItems: 1

@@ -1,0 +1,73 @@
+"""What a selector study takes from its calibration: the frozen tables, their hashes, and
+the ``controller.params.selector`` of a selector arm's run spec (docs/selector.md section 6).
+
+The tables are read from ``results/<calibration study>/<table>.parquet`` (refused if made
+under another protocol hash); each is identified by its content hash
+(``calibration.digest``), which goes into the provenance of the session spec and of every
+output downstream of it.
+"""
+
+from pathlib import Path
+from typing import Any
+
+import pyarrow.parquet as pq
+
+from pipeline import calibration, layout, tables
+from pipeline.errors import ProtocolError
+
+
+def table_path(calibration_id: str, table: str) -> str:
+    """Path of one calibration table of a calibration study."""
+    return layout.CALIBRATION_TABLE.format(study=calibration_id, table=table)
+
+
+def load(protocol, study_id: str) -> tuple[dict[str, list[dict]], dict[str, Any]]:
+    """The calibration tables of a selector study as row lists, and their provenance entry
+    ``{"study": <calibration study>, "sha256": {<table>: <content hash>}}``."""
+    calibration_id = protocol.studies[study_id]["calibrated_by"]
+    rows, hashes = {}, {}
+    for table in calibration.TABLES:
+        path = Path(table_path(calibration_id, table))
+        tables.check_same_protocol(path, protocol)
+        frame = pq.read_table(path).to_pandas()
+        rows[table] = calibration.records(frame)
+        hashes[table] = calibration.digest(frame)
+    return rows, {"study": calibration_id, "sha256": hashes}
+
+
+def profile_class(protocol, study_id: str, condition: dict) -> str:
+    """The ramp-profile class of a selector study's condition (its calibration's map)."""
+    calibration_id = protocol.studies[study_id]["calibrated_by"]
+    classes = protocol.studies[calibration_id]["calibration"]["profile_classes"]
+    return classes[condition["terrain"]]
+
+
+def selector_params(protocol, study_id: str, condition: dict, selector: dict,
+                    rows_by_table: dict[str, list[dict]]) -> dict[str, Any]:
+    """``selector`` (the arm's protocol params) completed with the condition's profile class
+    and the rows of that class of each calibration table (fewer rows, same decisions:
+    support box, radii and baseline are per class)."""
+    cls = profile_class(protocol, study_id, condition)
+    embedded = {name: [row for row in rows if row["profile_class"] == cls]
+                for name, rows in rows_by_table.items()}
+    empty = [name for name, rows in embedded.items() if not rows]
+    if empty:
+        calibration_id = protocol.studies[study_id]["calibrated_by"]
+        raise ProtocolError(table_path(calibration_id, empty[0]), "profile_class",
+                            "no calibration rows of the condition's profile class",
+                            f"'{cls}' (condition '{condition['id']}' of study '{study_id}'): "
+                            "the calibration runs produced no usable pair or run there")
+    return {**selector, "profile_class": cls, **embedded}
+
+
+def check_sessions(protocol, study_id: str, recorded: dict[str, Any | None]) -> dict[str, Any]:
+    """Refuse sessions of a selector study built from other calibration tables than the
+    current ones; ``recorded`` maps a session path to its provenance ``calibration``.
+    Returns the current provenance entry."""
+    current = load(protocol, study_id)[1]
+    for path, entry in recorded.items():
+        if entry != current:
+            raise ProtocolError(path, "dart_s.provenance.calibration",
+                                "session built from other calibration tables",
+                                f"{entry} != current {current}; rerun the session")
+    return current

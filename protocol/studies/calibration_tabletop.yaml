@@ -1,0 +1,31 @@
+# Calibration of the 3 m tabletop class for DART-S (SPEC §6, docs/selector.md §7): the
+# deployment point 35°/13 m/s; 35°/12.5 and 35°/13.5, between which the baseline
+# interpolates the natural state over v̂ ± δv (v̂ is the measured latch speed, 13 ± 0.1);
+# 30°/13 and 40°/13, which make the class's support box span α̂ ± δα = 35° ± 0.5°. Each
+# point: the DART arm (neutral + DART) and the static and timed presets + DART, paired
+# (same session, pair and pair-level nuisance).
+study: calibration_tabletop
+description: >
+  DART, static preset + DART and timed preset + DART at five points of the 3 m tabletop
+  class (35 deg at 12.5 / 13 / 13.5 m/s; 30 and 40 deg at 13 m/s); 2 sessions x 3 pairs.
+seed: 1004
+noise: standard
+sessions: 2
+pairs_per_session: 3
+timeout_s: 30.0
+physics_dt_s: 0.001
+calibration:
+  profile_classes: {tabletop_30: tabletop, tabletop_35: tabletop, tabletop_40: tabletop}
+  # eligible iff k_preset - k_dart >= 2 and k_preset / n_preset >= 0.8 (n = 6 pairs per
+  # point); our placeholders: the paper states no threshold
+  outcome_rule: {min_success_difference: 2, min_preset_rate: 0.8}
+conditions:
+  - {id: a35_v12_5, terrain: tabletop_35, entry_speed_mps: 12.5}
+  - {id: a35_v13, terrain: tabletop_35, entry_speed_mps: 13.0}
+  - {id: a35_v13_5, terrain: tabletop_35, entry_speed_mps: 13.5}
+  - {id: a30_v13, terrain: tabletop_30, entry_speed_mps: 13.0}
+  - {id: a40_v13, terrain: tabletop_40, entry_speed_mps: 13.0}
+arms:
+  - {id: dart, controller: dart}
+  - {id: static_dart, controller: static_dart}
+  - {id: timed_dart, controller: timed_dart}

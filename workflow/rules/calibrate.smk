@@ -1,0 +1,28 @@
+"""Calibration: calmap.parquet, outcome.parquet and baseline.parquet of each calibration
+study, built together from its run table (docs/selector.md section 7). The session specs
+of the studies it calibrates depend on them (sessions.smk, ``calibration_inputs``)."""
+
+
+rule calibration_tables:
+    input:
+        CHECK,
+        runs=layout.STUDY_RUNS,
+    output:
+        **{table: layout.CALIBRATION_TABLE.replace("{table}", table)
+           for table in calibration.TABLES},
+    params:
+        python=PYTHON,
+        profile=PROFILE,
+        outputs=lambda wildcards, output: " ".join(
+            f"--{table} {getattr(output, table)}" for table in calibration.TABLES),
+    log:
+        log_file("calibrate", "{study}"),
+    wildcard_constraints:
+        study=one_of(PROTOCOL.calibration_studies),
+    threads: 1
+    resources:
+        mem_mb=2000,
+        runtime=10,
+    shell:
+        "{params.python} -m pipeline calibrate --profile {params.profile}"
+        " --study {wildcards.study} --runs {input.runs} {params.outputs} > {log} 2>&1"

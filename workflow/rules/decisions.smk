@@ -1,0 +1,24 @@
+"""Decisions: decisions.parquet of each selector study, one row per selector request
+(sim.records.decision_table over the study's run table)."""
+
+
+rule decisions:
+    input:
+        CHECK,
+        runs=layout.STUDY_RUNS,
+    output:
+        layout.STUDY_DECISIONS,
+    params:
+        python=PYTHON,
+        profile=PROFILE,
+    log:
+        log_file("decisions", "{study}"),
+    wildcard_constraints:
+        study=one_of(PROTOCOL.selector_studies),
+    threads: 1
+    resources:
+        mem_mb=2000,
+        runtime=10,
+    shell:
+        "{params.python} -m pipeline decisions --profile {params.profile}"
+        " --study {wildcards.study} --runs {input.runs} --out {output} > {log} 2>&1"
