@@ -24,7 +24,9 @@ include: "workflow/rules/common.smk"
 include: "workflow/rules/protocol.smk"
 include: "workflow/rules/sessions.smk"
 include: "workflow/rules/endpoints.smk"
+include: "workflow/rules/calibrate.smk"
 include: "workflow/rules/effects.smk"
+include: "workflow/rules/decisions.smk"
 include: "workflow/rules/report.smk"
 
 
@@ -32,7 +34,9 @@ include: "workflow/rules/report.smk"
 # run on the submitting host, not as cluster jobs (workflow/profiles/slurm).
 localrules:
     run_table,
+    calibration_tables,
     effects,
+    decisions,
     report,
 
 
@@ -42,3 +46,6 @@ rule all:
     input:
         layout.REPORT,
         layout.REPORT_HTML,
+        expand(layout.CALIBRATION_TABLE, study=PROTOCOL.calibration_studies,
+               table=calibration.TABLES),
+        expand(layout.STUDY_DECISIONS, study=PROTOCOL.selector_studies),
