@@ -7,6 +7,7 @@ rule calibration_tables:
     input:
         CHECK,
         runs=layout.STUDY_RUNS,
+        code=SIM_CODE + PIPELINE_CODE,
     output:
         **{table: layout.CALIBRATION_TABLE.replace("{table}", table)
            for table in calibration.TABLES},

@@ -18,6 +18,18 @@ CHECK = layout.CHECK.format(profile=PROFILE)
 ID_PATTERN = "[a-z][a-z0-9_]*"
 
 
+def code_files(*patterns):
+    """The source files a rule's output depends on: a changed file reruns the rule (the
+    default mtime trigger), so results never lag behind the code that made them."""
+    return sorted({str(p) for pattern in patterns for p in Path(".").glob(pattern)})
+
+
+SIM_CODE = code_files("sim/**/*.py")
+ANALYSIS_CODE = code_files("analysis/**/*.py")
+PIPELINE_CODE = code_files("pipeline/*.py")
+REPORT_CODE = code_files("pipeline/report/*.py")
+
+
 def log_file(stage, name):
     """Log path of one job: results/logs/<stage>/<name>.log."""
     return f"{layout.LOGS}/{stage}/{name}.log"

@@ -6,6 +6,7 @@ rule decisions:
     input:
         CHECK,
         runs=layout.STUDY_RUNS,
+        code=SIM_CODE + PIPELINE_CODE,
     output:
         layout.STUDY_DECISIONS,
     params:

@@ -5,6 +5,7 @@ rule effects:
     input:
         CHECK,
         runs=layout.STUDY_RUNS,
+        code=ANALYSIS_CODE + PIPELINE_CODE,
     output:
         layout.STUDY_EFFECTS,
     params:

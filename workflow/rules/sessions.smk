@@ -9,6 +9,7 @@ rule session_spec:
     input:
         CHECK,
         calibration=calibration_inputs,
+        code=PIPELINE_CODE,
     output:
         layout.SPEC,
     params:
@@ -28,7 +29,8 @@ rule session_spec:
 
 rule session:
     input:
-        layout.SPEC,
+        spec=layout.SPEC,
+        code=SIM_CODE,
     output:
         runs=layout.SESSION_RUNS,
         trace=layout.SESSION_TRACE,
@@ -41,4 +43,4 @@ rule session:
         mem_mb=1500,
         runtime=session_runtime_min,
     shell:
-        "{params.python} -m sim {input} --runs {output.runs} --trace {output.trace} > {log} 2>&1"
+        "{params.python} -m sim {input.spec} --runs {output.runs} --trace {output.trace} > {log} 2>&1"
