@@ -130,7 +130,10 @@ def test_changed_calibration_table_reruns_only_the_selector_study(ci_run, tmp_pa
     snakemake(workdir)
     after = mtimes(workdir)
     changed = {p for p in before if after[p] != before[p]}
-    assert changed == {Path(p) for p in [*_selector_outputs(workdir), layout.REPORT]}
+    # the report (downstream of every study) is rewritten as a whole
+    assert Path(layout.REPORT) in changed
+    assert {p for p in changed if not p.is_relative_to(layout.REPORT_DIR)} == \
+        {Path(p) for p in _selector_outputs(workdir)}
     spec = json.loads((workdir / _selector_outputs(workdir)[0]).read_text())
     assert spec["provenance"]["calibration"]["sha256"]["calmap"] == calibration.digest(frame)
 
