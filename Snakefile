@@ -27,6 +27,7 @@ include: "workflow/rules/endpoints.smk"
 include: "workflow/rules/calibrate.smk"
 include: "workflow/rules/effects.smk"
 include: "workflow/rules/decisions.smk"
+include: "workflow/rules/boundary.smk"
 include: "workflow/rules/report.smk"
 
 
@@ -37,6 +38,7 @@ localrules:
     calibration_tables,
     effects,
     decisions,
+    boundary_select,
     report,
 
 
@@ -49,3 +51,4 @@ rule all:
         expand(layout.CALIBRATION_TABLE, study=PROTOCOL.calibration_studies,
                table=calibration.TABLES),
         expand(layout.STUDY_DECISIONS, study=PROTOCOL.selector_studies),
+        expand(layout.STUDY_BOUNDARY, study=PROTOCOL.boundary_studies),

@@ -10,6 +10,8 @@
                                --out results/S/effects.parquet
     python -m pipeline decisions --profile P --study S --runs results/S/runs.parquet
                                --out results/S/decisions.parquet
+    python -m pipeline boundary --profile P --study S --runs results/S/runs.parquet
+                               --out results/S/boundary.parquet
     python -m pipeline report  --profile P --out results/report
 
 Every command except ``freeze`` loads the profile, validates it and refuses to run
@@ -25,6 +27,7 @@ from pathlib import Path
 import pyarrow.parquet as pq
 
 from pipeline import (
+    boundary,
     calibration,
     design,
     embedding,
@@ -32,6 +35,7 @@ from pipeline import (
     freeze,
     protocol,
     provenance,
+    stage2,
     tables,
 )
 from pipeline.errors import ProtocolError
@@ -140,6 +144,35 @@ def cmd_decisions(args) -> None:
                                                             **_upstream(prov)))
 
 
+def cmd_boundary(args) -> None:
+    """Stage 1 of boundary location: scan summary, preregistered selection, stage-2 lock."""
+    proto = _frozen(args)
+    if args.study not in proto.boundary_studies:
+        raise ProtocolError(proto.path(f"studies/{args.study}.yaml"), "boundary",
+                            "not a boundary study", f"'{args.study}' has no boundary block")
+    block = proto.studies[args.study]["boundary"]
+    prov = tables.check_same_protocol(Path(args.runs), proto)
+    runs = pq.read_table(args.runs).to_pandas()
+    rule = boundary.SelectionRule.from_protocol(
+        block["selection"], proto.path(f"studies/{args.study}.yaml"), "boundary.selection")
+    summary = boundary.scan_summary(runs, boundary.design_points(proto, args.study),
+                                    block["baseline_arm"], block["treatment_arm"],
+                                    block["endpoint"])
+    selection = boundary.largest_success_gap(summary, rule)
+    table = selection.table.copy()
+    chosen = selection.chosen["condition"] if selection.found else None
+    table["chosen"] = table["condition"] == chosen
+    stage1_sha256 = stage2.records_sha256({args.study: runs})
+    stage2.lock_selection(proto.root, f"{proto.profile}/{args.study}", proto.sha256,
+                          stage1_sha256, selection)
+    provenance.write_table(table, args.out, provenance.make(
+        proto, study=args.study, **_upstream(prov), stage1_sha256=stage1_sha256,
+        baseline_arm=block["baseline_arm"], treatment_arm=block["treatment_arm"],
+        endpoint=block["endpoint"], selection=json.loads(
+            json.dumps(selection.as_record(), default=stage2._plain))))
+    print(selection.reason)
+
+
 def cmd_report(args) -> None:
     """Write the report directory of the profile (report.md, report.html, tables, figures)."""
     from pipeline.report.build import build  # matplotlib: only the report pays the import
@@ -163,6 +196,7 @@ def parser() -> argparse.ArgumentParser:
                 ("calibrate", cmd_calibrate, ("study", "runs", *calibration.TABLES)),
                 ("effects", cmd_effects, ("study", "runs")),
                 ("decisions", cmd_decisions, ("study", "runs")),
+                ("boundary", cmd_boundary, ("study", "runs")),
                 ("report", cmd_report, ()))
     for name, func, extra in commands:
         p = sub.add_parser(name, help=(func.__doc__ or name))

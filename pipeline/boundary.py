@@ -28,6 +28,11 @@ import pandas as pd
 from pipeline.errors import ProtocolError
 
 RULE_KINDS = ("largest_success_gap", "most_negative_effect")
+ENDPOINTS = ("post_touchdown_ok", "first_contact_ok", "window_complete", "liftoff")
+"""Binary success endpoints of the run table (analysis.endpoints) a scan may count."""
+STAGE1_RULES = ("largest_success_gap",)
+"""Rules a stage-1 grid scan applies (``most_negative_effect`` needs a speed ladder)."""
+NO_BOUNDARY = "no boundary found in the scanned envelope"
 SUMMARY_COLUMNS = ("condition", "angle_deg", "speed_mps", "k_a", "n_a", "k_b", "n_b",
                    "rate_a", "rate_b", "gap", "eligible")
 
@@ -82,6 +87,20 @@ class Selection:
         return {"rule": self.rule.as_record(), "chosen": self.chosen, "reason": self.reason}
 
 
+def design_points(protocol, study_id: str) -> dict[str, tuple[float | None, float]]:
+    """Condition id -> designed (angle_deg, speed_mps) of a scan study: the resolved
+    terrain profile's ``angle_deg`` (with the condition's overrides) and its
+    ``entry_speed_mps``."""
+    from pipeline import platform
+
+    out = {}
+    for condition in protocol.studies[study_id]["conditions"]:
+        terrain = platform.resolve_terrain(protocol.terrain, condition["terrain"],
+                                           condition.get("terrain_overrides"))
+        out[condition["id"]] = (terrain["angle_deg"], float(condition["entry_speed_mps"]))
+    return out
+
+
 def success_counts(runs: pd.DataFrame, endpoint: str) -> pd.DataFrame:
     """k (successes) and n (runs) per (condition, arm); a missing endpoint is a failure."""
     ok = runs[endpoint].map(lambda v: v is not None and not pd.isna(v) and bool(v))
@@ -127,7 +146,7 @@ def largest_success_gap(summary: pd.DataFrame, rule: SelectionRule) -> Selection
     candidates = [(-(rate_b[i] - rate_a[i]), table.speed_mps.iloc[i], table.angle_deg.iloc[i], i)
                   for i in range(len(table)) if eligible[i]]
     if not candidates:
-        reason = (f"no boundary found in the scanned envelope: no point has baseline rate "
+        reason = (f"{NO_BOUNDARY}: no point has baseline rate "
                   f"<= {float(max_a):g} and treatment rate >= {float(min_b):g}")
         return Selection(rule, None, reason, table)
     best = min(candidates)

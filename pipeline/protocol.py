@@ -142,6 +142,11 @@ class Protocol:
         return [s for s, doc in self.studies.items() if "calibrated_by" in doc]
 
     @property
+    def boundary_studies(self) -> list[str]:
+        """Selected studies with a ``boundary`` block (stage-1 scans), in profile order."""
+        return [s for s, doc in self.studies.items() if "boundary" in doc]
+
+    @property
     def families(self) -> dict[str, dict]:
         """Selected claim families by id, in profile order."""
         return {c: self.documents[f"claims/{c}.yaml"] for c in self.profile_doc["claims"]}

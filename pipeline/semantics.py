@@ -3,7 +3,7 @@
 import copy
 from collections import Counter
 
-from pipeline import calibration, platform
+from pipeline import boundary, calibration, platform
 from pipeline.errors import ProtocolError
 
 MIN_SESSIONS = 2
@@ -220,6 +220,49 @@ def check_selector_study(protocol, study_id: str) -> None:
                                 ) from None
 
 
+def check_boundary(protocol, study_id: str) -> None:
+    """A boundary scan: its arms exist and differ, its endpoint is a binary success endpoint
+    of the run table, its rule is valid and a stage-1 rule, and its conditions are distinct
+    grid points (designed angle, entry speed) with a ramp angle."""
+    rel = f"studies/{study_id}.yaml"
+    file = protocol.path(rel)
+    study = protocol.documents[rel]
+    block = study["boundary"]
+    arms = sorted(a["id"] for a in study["arms"])
+    for key in ("baseline_arm", "treatment_arm"):
+        if block[key] not in arms:
+            raise ProtocolError(file, f"boundary.{key}", "unknown arm",
+                                f"'{block[key]}' is not an arm of study '{study_id}' "
+                                f"(arms: {', '.join(arms)})")
+    if block["baseline_arm"] == block["treatment_arm"]:
+        raise ProtocolError(file, "boundary.treatment_arm",
+                            "baseline and treatment arms must differ",
+                            f"both are '{block['baseline_arm']}'")
+    if block["endpoint"] not in boundary.ENDPOINTS:
+        raise ProtocolError(file, "boundary.endpoint",
+                            "must be a binary success endpoint of the run table",
+                            f"'{block['endpoint']}' is not one of "
+                            f"{', '.join(boundary.ENDPOINTS)}")
+    rule = boundary.SelectionRule.from_protocol(block["selection"], file, "boundary.selection")
+    if rule.kind not in boundary.STAGE1_RULES:
+        raise ProtocolError(file, "boundary.selection.kind", "not a grid-scan rule",
+                            f"'{rule.kind}' selects from per-speed effects of a ladder; a "
+                            f"boundary scan takes {', '.join(boundary.STAGE1_RULES)}")
+    seen: dict[tuple, str] = {}
+    for index, (condition, point) in enumerate(boundary.design_points(protocol,
+                                                                      study_id).items()):
+        if point[0] is None:
+            raise ProtocolError(file, f"conditions[{index}].terrain",
+                                "a boundary grid point needs a ramp angle",
+                                f"terrain '{study['conditions'][index]['terrain']}' has "
+                                "angle_deg null")
+        if point in seen:
+            raise ProtocolError(file, f"conditions[{index}]", "duplicate grid point",
+                                f"(angle {point[0]:g} deg, speed {point[1]:g} m/s) is also "
+                                f"the point of condition '{seen[point]}'")
+        seen[point] = condition
+
+
 def check_family(protocol, family_id: str, seen_contrasts: dict[str, str]) -> None:
     """References of one claim family: its study, conditions, arms and gate sets."""
     rel = f"claims/{family_id}.yaml"
@@ -279,6 +322,8 @@ def check(protocol) -> None:
         check_calibration(protocol, study_id)
     for study_id in protocol.profile_doc["studies"]:
         check_selector_study(protocol, study_id)
+    for study_id in protocol.boundary_studies:
+        check_boundary(protocol, study_id)
     seen: dict[str, str] = {}
     for family_id in protocol.profile_doc["claims"]:
         check_family(protocol, family_id, seen)

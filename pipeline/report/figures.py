@@ -9,12 +9,13 @@ skipped) and a ``draw`` function. Drawing uses ``matplotlib.figure.Figure`` dire
 
 import math
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 import pandas as pd
 from matplotlib.figure import Figure
+from matplotlib.patches import Rectangle
 
 from pipeline import tables
 from pipeline.report import figure_data, inputs
@@ -31,6 +32,7 @@ class FigureInputs:
     studies: dict[str, inputs.StudyData]
     effects: pd.DataFrame
     conditions: pd.DataFrame
+    boundary: dict[str, pd.DataFrame] = field(default_factory=dict)
 
 
 @dataclass(frozen=True)
@@ -168,6 +170,41 @@ def draw_strokes(runs: list[dict], data: FigureInputs, path: Path) -> None:
     _save(fig, path)
 
 
+def prepare_boundary(data: FigureInputs):
+    """The scan tables of the profile's boundary studies (None if it has none)."""
+    return dict(data.boundary) or None
+
+
+def draw_boundary(scans: dict[str, pd.DataFrame], data: FigureInputs, path: Path) -> None:
+    """Per boundary study and arm: success rate over angle x speed, chosen point boxed."""
+    fig = Figure(figsize=(4.6 * 2, 3.6 * len(scans)))
+    axes = fig.subplots(len(scans), 2, squeeze=False)
+    for row, (study_id, table) in zip(axes, scans.items(), strict=True):
+        angles = sorted(table["angle_deg"].unique())
+        speeds = sorted(table["speed_mps"].unique())
+        chosen = table[table["chosen"]]
+        for ax, suffix, arm in zip(row, ("a", "b"), table.attrs["arms"], strict=True):
+            grid = table.pivot(index="angle_deg", columns="speed_mps", values=f"rate_{suffix}")
+            grid = grid.reindex(index=angles, columns=speeds)
+            image = ax.imshow(grid.to_numpy(dtype=float), origin="lower", vmin=0.0, vmax=1.0,
+                              cmap="viridis", aspect="auto")
+            for _, r in table.iterrows():
+                i, j = angles.index(r["angle_deg"]), speeds.index(r["speed_mps"])
+                ax.text(j, i, f"{r[f'k_{suffix}']}/{r[f'n_{suffix}']}", ha="center",
+                        va="center", color="w" if r[f"rate_{suffix}"] < 0.6 else "k")
+            for _, r in chosen.iterrows():
+                i, j = angles.index(r["angle_deg"]), speeds.index(r["speed_mps"])
+                ax.add_patch(Rectangle((j - 0.5, i - 0.5), 1, 1, fill=False, ec="red", lw=2.5))
+            ax.set_xticks(range(len(speeds)), [f"{v:g}" for v in speeds])
+            ax.set_yticks(range(len(angles)), [f"{a:g}" for a in angles])
+            ax.set_xlabel("entry speed (m/s)")
+            ax.set_ylabel("ramp angle (deg)")
+            ax.set_title(f"{study_id}: arm {arm}\n{table.attrs['endpoint']} rate"
+                         + ("" if len(chosen) else " (no boundary found)"), fontsize=8)
+            fig.colorbar(image, ax=ax, fraction=0.046)
+    _save(fig, path)
+
+
 FIGURES = (
     FigureSpec("outcome_rates", "Fig. 5",
                "a two-arm contrast on a binary endpoint (first-contact or post-touchdown "
@@ -196,4 +233,10 @@ FIGURES = (
                "Corner strokes stroke_m_<c> and element states element_u_<c> around liftoff "
                "for the first lifted-off pair; shaded: front-to-rear axle lift-off window.",
                prepare_strokes, draw_strokes),
+    FigureSpec("boundary_scan", "Sec. V (boundary location)",
+               "a boundary-location scan study (boundary.parquet)",
+               "Stage-1 boundary scan: success rate k/n of each arm over ramp angle x entry "
+               "speed; red box: the point the preregistered selection rule chose (none "
+               "if no boundary was found in the scanned envelope).",
+               prepare_boundary, draw_boundary),
 )

@@ -39,6 +39,21 @@ def load_studies(protocol) -> dict[str, StudyData]:
     return out
 
 
+def load_boundary(protocol) -> dict[str, pd.DataFrame]:
+    """boundary.parquet of every boundary-scan study, with its selection record
+    (provenance ``selection``) in ``frame.attrs["selection"]``."""
+    out = {}
+    for study_id in protocol.boundary_studies:
+        path = Path(layout.STUDY_BOUNDARY.format(study=study_id))
+        prov = tables.check_same_protocol(path, protocol)
+        frame = pq.read_table(path).to_pandas()
+        frame.attrs["selection"] = prov["selection"]
+        frame.attrs["arms"] = (prov["baseline_arm"], prov["treatment_arm"])
+        frame.attrs["endpoint"] = prov["endpoint"]
+        out[study_id] = frame
+    return out
+
+
 def all_effects(studies: dict[str, StudyData]) -> pd.DataFrame:
     """Every effects row of the profile (column ``study`` added), in profile order."""
     frames = [s.effects for s in studies.values() if not s.effects.empty]

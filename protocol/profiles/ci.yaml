@@ -2,6 +2,7 @@
 profile: ci
 description: >
   two sessions x one pair of short flat-ground settle runs, of a small jump, of its
-  calibration and of DART versus DART-S on that calibration
-studies: [ci_static, ci_jump, ci_calibration, ci_selector]
+  calibration, of DART versus DART-S on that calibration, and of a 2 x 2
+  boundary-location scan (stage 1)
+studies: [ci_static, ci_jump, ci_calibration, ci_selector, ci_boundary]
 claims: [ci_static, ci_jump, ci_selector]

@@ -24,15 +24,18 @@ def test_report_files_exist(ci_run):
         assert (ci_run / path).stat().st_size > 0, path
     tables = {p.name for p in (ci_run / layout.REPORT_TABLES).glob("*.tex")}
     assert {"contrasts.tex", "claims.tex", "runs.tex", "exclusions.tex", "design.tex",
-            "static_authority_ci_static.tex"} <= tables
+            "static_authority_ci_static.tex", "boundary_ci_boundary.tex"} <= tables
     figures = {p.name for p in (ci_run / layout.REPORT_FIGURES).glob("*.png")}
-    assert figures == {"outcome_rates.png", "stroke_traces.png"}
+    assert figures == {"outcome_rates.png", "stroke_traces.png", "boundary_scan.png"}
     for name in figures:
         assert (ci_run / layout.REPORT_FIGURES / name).read_bytes()[:4] == b"\x89PNG"
     text = (ci_run / layout.REPORT).read_text()
     assert text.index("## Provenance") < text.index("## Deviations")
     for skipped in ("speed_ladder", "cross_geometry", "mechanism_ladder"):
         assert f"Skipped `{skipped}`" in text
+    scan = _section(text, "Boundary location (stage 1)")
+    assert "Study `ci_boundary`" in scan and "| a25_r1_v8_5 | 25 | 8.5 |" in scan
+    assert "no boundary found in the scanned envelope" in scan or "chosen: condition" in scan
 
 
 def test_every_contrast_appears_exactly_once(ci_run):
@@ -69,7 +72,7 @@ def test_html_is_self_contained(ci_run):
     page = (ci_run / layout.REPORT_HTML).read_text()
     assert not re.search(r"https?://|<link|<script|@import|url\(", page)
     sources = re.findall(r'src="([^"]*)"', page)
-    assert len(sources) == 2 and all(s.startswith("data:image/png;base64,") for s in sources)
+    assert len(sources) == 3 and all(s.startswith("data:image/png;base64,") for s in sources)
     assert all(cid in page for cid in _contrast_ids(ci_run))
 
 

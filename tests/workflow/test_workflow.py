@@ -12,12 +12,21 @@ from pathlib import Path
 import pyarrow.parquet as pq
 import pytest
 
-from pipeline import calibration, layout, protocol
+from pipeline import boundary, calibration, layout, protocol, stage2
 from pipeline.provenance import read_provenance, write_table
 from sim.control.latch import selector_columns
 from sim.control.selector import audit_columns
 
-from .conftest import CI, SNAKEMAKE, make_workdir, mtimes, parquet_files, read_tables, snakemake
+from .conftest import (
+    CI,
+    REPO,
+    SNAKEMAKE,
+    make_workdir,
+    mtimes,
+    parquet_files,
+    read_tables,
+    snakemake,
+)
 
 
 def _ci_hash(workdir):
@@ -49,6 +58,7 @@ def test_outputs_exist_and_carry_the_frozen_hash(ci_run):
     expected |= {layout.CALIBRATION_TABLE.format(study="ci_calibration", table=t)
                  for t in calibration.TABLES}
     expected |= {layout.STUDY_DECISIONS.format(study="ci_selector")}
+    expected |= {layout.STUDY_BOUNDARY.format(study="ci_boundary")}
     assert {str(p) for p in parquet_files(ci_run)} == expected
     for path in parquet_files(ci_run):
         prov = read_provenance(ci_run / path)
@@ -67,6 +77,51 @@ def test_outputs_exist_and_carry_the_frozen_hash(ci_run):
                                    "ci_first_contact_ok_preset_vs_natural"]
     report = (ci_run / layout.REPORT).read_text()
     assert sha in report and "ci_takeoff_pitch_preset_vs_natural" in report
+
+
+def test_boundary_scan_has_one_row_per_grid_point_and_is_locked(ci_run):
+    proto = _protocol(ci_run)
+    path = ci_run / layout.STUDY_BOUNDARY.format(study="ci_boundary")
+    table = pq.read_table(path).to_pandas()
+    points = boundary.design_points(proto, "ci_boundary")
+    assert sorted(table["condition"]) == sorted(points)
+    assert {(r.angle_deg, r.speed_mps) for r in table.itertuples()} == set(points.values())
+    assert list(table.columns) == [*boundary.SUMMARY_COLUMNS, "chosen"]
+    assert (table["n_a"] == 2).all() and (table["n_b"] == 2).all()
+    prov = read_provenance(path)
+    selection = prov["selection"]
+    assert table["chosen"].sum() == (selection["chosen"] is not None)
+    if selection["chosen"] is None:
+        assert selection["reason"].startswith(boundary.NO_BOUNDARY)
+    runs = pq.read_table(ci_run / layout.STUDY_RUNS.format(study="ci_boundary")).to_pandas()
+    lock = json.loads((ci_run / "protocol" / stage2.LOCK_NAME).read_text())
+    entry = lock["selections"]["ci/ci_boundary"]
+    assert entry["stage1_sha256"] == prov["stage1_sha256"] == stage2.records_sha256(
+        {"ci_boundary": runs})
+    assert entry["protocol_sha256"] == _ci_hash(ci_run)
+    assert (entry["chosen"], entry["reason"]) == (selection["chosen"], selection["reason"])
+    assert not (REPO / "protocol" / stage2.LOCK_NAME).exists(), "a test wrote the repo's lock"
+
+
+def test_changed_stage1_record_is_refused_by_the_stage2_lock(ci_run, tmp_path):
+    workdir = make_workdir(tmp_path / "relocated")
+    shutil.copytree(ci_run / "results", workdir / "results")
+    shutil.copy2(ci_run / "protocol" / stage2.LOCK_NAME, workdir / "protocol")
+    runs_path = workdir / layout.STUDY_RUNS.format(study="ci_boundary")
+    command = [sys.executable, "-m", "pipeline", "boundary", "--profile", "ci",
+               "--study", "ci_boundary", "--runs", str(runs_path), "--out",
+               str(tmp_path / "boundary.parquet")]
+    same = subprocess.run(command, cwd=workdir, capture_output=True, text=True)
+    assert same.returncode == 0, same.stderr   # same records: the lock entry stands
+    frame = pq.read_table(runs_path).to_pandas()
+    frame.loc[0, "post_touchdown_ok"] = not frame.loc[0, "post_touchdown_ok"]
+    write_table(frame, runs_path, read_provenance(runs_path))
+    lock_before = (workdir / "protocol" / stage2.LOCK_NAME).read_text()
+    done = subprocess.run(command, cwd=workdir, capture_output=True, text=True)
+    assert done.returncode == 2
+    assert "field 'selections.ci/ci_boundary.stage1_sha256'" in done.stderr
+    assert "stage-1 result changed after the stage-2 lock" in done.stderr
+    assert (workdir / "protocol" / stage2.LOCK_NAME).read_text() == lock_before
 
 
 def _selector_outputs(workdir):

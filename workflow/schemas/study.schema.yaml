@@ -57,6 +57,23 @@ properties:
         properties:
           min_success_difference: {type: integer}
           min_preset_rate: {type: number, minimum: 0, maximum: 1}
+  boundary:
+    type: object
+    additionalProperties: false
+    required: [baseline_arm, treatment_arm, endpoint, selection]
+    description: >
+      Makes this a boundary-location scan (stage 1, issue 7 section 2; docs/pipeline.md
+      "Boundary location"): each condition is a grid point (designed ramp angle of its
+      terrain, entry speed); boundary.parquet holds k/n per arm at every point and the
+      point the preregistered selection rule picks, fixed in protocol/stage2.lock.
+    properties:
+      baseline_arm: {$ref: "#/$defs/id", description: "arm A, DART (the rule's baseline)"}
+      treatment_arm: {$ref: "#/$defs/id", description: "arm B, preset + DART"}
+      endpoint: {$ref: "#/$defs/id", description: a binary success endpoint of the run table}
+      selection:
+        type: object
+        required: [kind]
+        description: the selection rule (pipeline.boundary.SelectionRule.from_protocol)
   calibrated_by:
     $ref: "#/$defs/id"
     description: >

@@ -1,0 +1,37 @@
+# CI: a 2 x 2 boundary-location scan (issue 7 §2, stage 1) on the ci jump geometry (1 m
+# rise, 5 m fillet): 20° and 25° faces at 7.5 and 8.5 m/s, DART versus static preset +
+# DART, so the workflow tests build boundary.parquet, apply the preregistered selection
+# rule and write the stage-2 lock.
+study: ci_boundary
+description: boundary scan, 2 angles x 2 speeds, DART vs static preset + DART, 2 x 1 pair
+seed: 9021
+noise: standard
+sessions: 2
+pairs_per_session: 1
+timeout_s: 10.0
+physics_dt_s: 0.001
+boundary:
+  baseline_arm: dart
+  treatment_arm: static_dart
+  endpoint: post_touchdown_ok
+  selection: {kind: largest_success_gap, max_baseline_rate: 0.25, min_treatment_rate: 0.75}
+conditions:
+  - id: a20_r1_v7_5
+    terrain: tabletop_20
+    terrain_overrides: {rise_m: 1.0, fillet_radius_m: 5.0, runup_m: 25.0, gap_m: 5.0}
+    entry_speed_mps: 7.5
+  - id: a20_r1_v8_5
+    terrain: tabletop_20
+    terrain_overrides: {rise_m: 1.0, fillet_radius_m: 5.0, runup_m: 25.0, gap_m: 5.0}
+    entry_speed_mps: 8.5
+  - id: a25_r1_v7_5
+    terrain: tabletop_25
+    terrain_overrides: {rise_m: 1.0, fillet_radius_m: 5.0, runup_m: 25.0, gap_m: 5.0}
+    entry_speed_mps: 7.5
+  - id: a25_r1_v8_5
+    terrain: tabletop_25
+    terrain_overrides: {rise_m: 1.0, fillet_radius_m: 5.0, runup_m: 25.0, gap_m: 5.0}
+    entry_speed_mps: 8.5
+arms:
+  - {id: dart, controller: dart}
+  - {id: static_dart, controller: static_dart}
