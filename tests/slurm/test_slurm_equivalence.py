@@ -11,6 +11,7 @@ import re
 import shutil
 import subprocess
 import sys
+from collections import Counter
 from pathlib import Path
 
 import pyarrow.parquet as pq
@@ -23,14 +24,14 @@ pytestmark = pytest.mark.slurm
 # The test cluster has no accounting database: the plugin must poll squeue (it honours
 # that only while MinJobAge >= 3 x the initial status delay: 300 s vs 3 x 5 s here), and
 # there is no account to charge. A hung run ignores SIGTERM, hence the hard timeout.
-# Sessions per slurm job for the test: fewer than the ci profile's sessions, so batching
-# shows as more than one submission (the profile's own 16 would give one).
+# Sessions per slurm job for the test: fewer than the largest ci study's sessions, so
+# batching shows as several submissions of one study (the profile's own 16 would give one).
 PER_JOB = 3
 SLURM_ARGS = ["--executor", "slurm", "--workflow-profile", "workflow/profiles/slurm",
               "--slurm-status-command", "squeue",
               "--slurm-init-seconds-before-status-checks", "5",
               "--slurm-no-account", "--slurm-keep-successful-logs",
-              "--group-components", f"session_group={PER_JOB}",
+              "--group-components", f"sessions_{{study}}={PER_JOB}",
               "--latency-wait", "5", "--jobs", "4", "--cores", "2",
               "--config", "protocol_profile=ci"]
 LOCAL_ARGS = ["--workflow-profile", "workflow/profiles/default", "--cores", "2",
@@ -91,14 +92,15 @@ def test_slurm_records_equal_local_records(runs):
 
 
 def test_sessions_ran_as_grouped_slurm_jobs(runs):
-    """Every session went through sbatch, batched: ceil(sessions / group-components)
-    submissions of the session group, each with its slurm log, and nothing else
+    """Every session went through sbatch, batched per study: ceil(sessions / PER_JOB)
+    submissions of each study's group, each with its slurm log, and nothing else
     submitted (aggregation and report are local rules)."""
     _, slurm = runs
     log = max((slurm / ".snakemake" / "log").glob("*.snakemake.log")).read_text()
     submitted = re.findall(r"submitted with SLURM jobid (\d+) \(log: (\S+)\)", log)
-    sessions = len(list((slurm / "results" / "sessions").rglob("runs.parquet")))
-    assert sessions > PER_JOB
-    assert len(submitted) == math.ceil(sessions / PER_JOB), submitted
+    per_study = Counter(p.parent.parent.parent.name.removeprefix("study=")
+                        for p in (slurm / "results" / "sessions").rglob("runs.parquet"))
+    assert max(per_study.values()) > PER_JOB
+    assert len(submitted) == sum(math.ceil(n / PER_JOB) for n in per_study.values()), submitted
     for _, path in submitted:
-        assert "group_session_group" in path and Path(path).is_file(), path
+        assert "group_sessions_" in path and Path(path).is_file(), path

@@ -20,11 +20,14 @@ default-resources:
   mem_mb: 1000
   runtime: 10                 # minutes
   cpus_per_task: 1
+# One group per study: a calibration study's sessions feed, through its run table and
+# calibration tables, the specs of the selector studies it calibrates, so one group over
+# all sessions would depend on itself (Snakemake refuses such a DAG).
 groups:
-  session_spec: session_group
-  session: session_group
+  session_spec: "sessions_{study}"
+  session: "sessions_{study}"
 group-components:
-  session_group: 16           # 16 sessions (spec + sim pairs) per slurm job
+  "sessions_{study}": 16      # 16 sessions (spec + sim pairs) per slurm job
 set-resources:
   session:
     mem_mb: 1500
