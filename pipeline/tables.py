@@ -35,16 +35,6 @@ def check_same_protocol(path: Path, protocol) -> dict[str, Any]:
     return prov
 
 
-def failed_endpoints() -> dict[str, Any]:
-    """Endpoints of a run without a single trace row: every success endpoint false."""
-    from analysis.endpoints import ENDPOINT_COLUMNS
-
-    out: dict[str, Any] = dict.fromkeys(ENDPOINT_COLUMNS, float("nan"))
-    out.update(liftoff=False, first_contact_ok=False, post_touchdown_ok=False,
-               window_complete=False)
-    return out
-
-
 def _is_true(value: Any) -> bool:
     """True for a true bool/1; false for false, 0, None and NaN."""
     return value is not None and not pd.isna(value) and bool(value)
@@ -66,7 +56,7 @@ def run_table(protocol, study_id: str) -> tuple[pd.DataFrame, dict[str, Any]]:
     ``first_contact_pitch_rad``, ...), the endpoint (computed from the trace) keeps the
     name and the record's value is kept beside it as ``sim_<name>``.
     """
-    from analysis.endpoints import run_endpoints
+    from analysis.endpoints import empty_trace_endpoints, run_endpoints
 
     study = protocol.studies[study_id]
     params = endpoint_params(protocol)
@@ -85,10 +75,9 @@ def run_table(protocol, study_id: str) -> tuple[pd.DataFrame, dict[str, Any]]:
                   for rid, t in traces.groupby("run_id", sort=False)}
         for record in records.to_dict("records"):
             trace = by_run.get(record["run_id"])
-            if trace is None or trace.empty:
-                endpoints = failed_endpoints()
-            else:
-                endpoints = run_endpoints(trace, record, params)
+            # a run that left no trace row is an endpoint failure, never an exclusion
+            endpoints = (empty_trace_endpoints() if trace is None or trace.empty
+                         else run_endpoints(trace, record, params))
             row = {**{(f"sim_{k}" if k in endpoints else k): v for k, v in record.items()},
                    **endpoints}
             rows.append({**row, **gate_flags(row)})

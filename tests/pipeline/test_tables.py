@@ -5,7 +5,7 @@ import math
 import pandas as pd
 import pytest
 
-from analysis.endpoints import ENDPOINT_COLUMNS
+from analysis.endpoints import ENDPOINT_COLUMNS, empty_trace_endpoints
 from pipeline import protocol, provenance, tables
 from pipeline.errors import ProtocolError
 
@@ -33,12 +33,15 @@ def test_data_from_the_frozen_protocol_is_accepted(ci, tmp_path):
     assert tables.check_same_protocol(path, ci)["protocol_sha256"] == ci.sha256
 
 
-def test_a_run_without_trace_fails_every_success_endpoint():
-    out = tables.failed_endpoints()
+def test_a_run_without_trace_is_a_failure_not_an_exclusion():
+    out = empty_trace_endpoints()
     assert set(out) == set(ENDPOINT_COLUMNS)
     for key in ("liftoff", "first_contact_ok", "post_touchdown_ok", "window_complete"):
         assert out[key] is False
     assert math.isnan(out["first_contact_pitch_rad"])
+    # kept in its pair as a failure: no gate excludes it
+    assert tables.gate_flags(out) == {"gate_timebase_ok": True, "gate_window_complete": False,
+                                      "gate_hard_limit_ok": True}
 
 
 @pytest.mark.parametrize(("timebase", "window", "over", "expected"), [
