@@ -118,7 +118,7 @@ def scan_summary(runs: pd.DataFrame, points: Mapping[str, tuple[float, float]],
     """
     counts = success_counts(runs, endpoint).set_index(["condition", "arm"])
     rows = []
-    for condition, (angle, speed) in sorted(points.items()):
+    for condition, (angle, speed) in sorted(points.items(), key=lambda kv: (*kv[1], kv[0])):
         row: dict[str, Any] = {"condition": condition, "angle_deg": float(angle),
                                "speed_mps": float(speed)}
         for suffix, arm in (("a", arm_a), ("b", arm_b)):

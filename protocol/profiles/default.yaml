@@ -3,7 +3,8 @@ profile: default
 description: >
   Static authority on flat ground; natural vs static preset at 35 deg / 13 m/s
   (first contact); DART vs static preset + DART at 35 deg / 13 m/s (post touchdown); the
-  tabletop calibration and DART vs DART-S at 35 deg / 13 m/s (post touchdown).
+  tabletop calibration and DART vs DART-S at 35 deg / 13 m/s (post touchdown); the
+  stage-1 boundary scan over 4 ramp angles x 5 entry speeds (DART vs preset + DART).
 studies: [static_authority, first_contact_35_13, post_touchdown_35_13, calibration_tabletop,
-          dart_s_35_13]
+          dart_s_35_13, boundary_scan_stage1]
 claims: [first_contact, post_touchdown, dart_s]
