@@ -71,7 +71,8 @@ def test_design_points_are_designed_angle_and_entry_speed():
     assert boundary.design_points(proto, STUDY) == {
         "a20_r1_v7_5": (20.0, 7.5), "a20_r1_v8_5": (20.0, 8.5),
         "a25_r1_v7_5": (25.0, 7.5), "a25_r1_v8_5": (25.0, 8.5)}
-    assert protocol.load("default", REPO / "protocol").boundary_studies == []
+    assert protocol.load("default", REPO / "protocol").boundary_studies == \
+        ["boundary_scan_stage1"]
 
 
 def _scan(chosen):
