@@ -27,6 +27,7 @@ include: "workflow/rules/endpoints.smk"
 include: "workflow/rules/calibrate.smk"
 include: "workflow/rules/effects.smk"
 include: "workflow/rules/decisions.smk"
+include: "workflow/rules/replay.smk"
 include: "workflow/rules/report.smk"
 
 

@@ -10,6 +10,8 @@
                                --out results/S/effects.parquet
     python -m pipeline decisions --profile P --study S --runs results/S/runs.parquet
                                --out results/S/decisions.parquet
+    python -m pipeline replay  --profile P --study S --condition C --session N --pair P
+                               --spec F.json --runs results/S/runs.parquet --out F.png
     python -m pipeline report  --profile P --out results/report
 
 Every command except ``freeze`` loads the profile, validates it and refuses to run
@@ -140,6 +142,15 @@ def cmd_decisions(args) -> None:
                                                             **_upstream(prov)))
 
 
+def cmd_replay(args) -> None:
+    """Re-simulate one replay of the profile, verify it against the record, draw it."""
+    from pipeline import replays
+
+    proto = _frozen(args)
+    entry = replays.find(proto, args.study, args.condition, args.session, args.pair)
+    replays.render(proto, entry, Path(args.spec), Path(args.runs), args.out)
+
+
 def cmd_report(args) -> None:
     """Write the report directory of the profile (report.md, report.html, tables, figures)."""
     from pipeline.report.build import build  # matplotlib: only the report pays the import
@@ -163,6 +174,8 @@ def parser() -> argparse.ArgumentParser:
                 ("calibrate", cmd_calibrate, ("study", "runs", *calibration.TABLES)),
                 ("effects", cmd_effects, ("study", "runs")),
                 ("decisions", cmd_decisions, ("study", "runs")),
+                ("replay", cmd_replay, ("study", "condition", "session", "pair", "spec",
+                                        "runs")),
                 ("report", cmd_report, ()))
     for name, func, extra in commands:
         p = sub.add_parser(name, help=(func.__doc__ or name))
@@ -170,7 +183,8 @@ def parser() -> argparse.ArgumentParser:
         if name != "calibrate":
             p.add_argument("--out", type=Path, required=name != "check")
         for arg in extra:
-            p.add_argument(f"--{arg}", required=True, type=int if arg == "session" else str)
+            p.add_argument(f"--{arg}", required=True,
+                           type=int if arg in ("session", "pair") else str)
         p.set_defaults(func=func)
     return top
 

@@ -266,6 +266,42 @@ def check_control_period(protocol) -> None:
                             f"{endpoint_dt} != {vehicle_dt}")
 
 
+def check_replays(protocol) -> None:
+    """Every replay names a study of the profile, one of its conditions and arms, and a
+    session and pair it has; no two replays draw the same file."""
+    file = protocol.path(f"profiles/{protocol.profile}.yaml")
+    seen: dict[tuple, int] = {}
+    for index, replay in enumerate(protocol.profile_doc.get("replays", [])):
+        where = f"replays[{index}]"
+        if replay["study"] not in protocol.studies:
+            raise ProtocolError(file, f"{where}.study", "unknown study",
+                                f"'{replay['study']}' is not a study of profile "
+                                f"'{protocol.profile}'")
+        study = protocol.studies[replay["study"]]
+        conditions = [c["id"] for c in study["conditions"]]
+        if replay["condition"] not in conditions:
+            raise ProtocolError(file, f"{where}.condition", "unknown condition",
+                                f"'{replay['condition']}' is not a condition of study "
+                                f"'{replay['study']}' (conditions: {', '.join(conditions)})")
+        arms = [a["id"] for a in study["arms"]]
+        for k, arm in enumerate(replay["arms"]):
+            if arm not in arms:
+                raise ProtocolError(file, f"{where}.arms[{k}]", "unknown arm",
+                                    f"'{arm}' is not an arm of study '{replay['study']}' "
+                                    f"(arms: {', '.join(arms)})")
+        for key, count in (("session", "sessions"), ("pair", "pairs_per_session")):
+            if replay[key] > study[count]:
+                raise ProtocolError(file, f"{where}.{key}", f"{key} out of range",
+                                    f"{replay[key]} > {count} = {study[count]} of study "
+                                    f"'{replay['study']}'")
+        key = (replay["study"], replay["condition"], replay["session"], replay["pair"])
+        if key in seen:
+            raise ProtocolError(file, f"{where}", "duplicate replay",
+                                f"same study, condition, session and pair as "
+                                f"replays[{seen[key]}] (one file per pair)")
+        seen[key] = index
+
+
 def check(protocol) -> None:
     """Run every semantic rule; raise ``ProtocolError`` at the first violation."""
     _file_named(protocol, f"profiles/{protocol.profile}.yaml", "profile")
@@ -282,3 +318,4 @@ def check(protocol) -> None:
     seen: dict[str, str] = {}
     for family_id in protocol.profile_doc["claims"]:
         check_family(protocol, family_id, seen)
+    check_replays(protocol)

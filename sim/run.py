@@ -24,6 +24,7 @@ Phases: P0 ground approach, P1 airborne, P2 landing window, STOP refusal standst
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import pandas as pd
@@ -55,6 +56,12 @@ class Run:
     events: dict
 
 
+StepHook = Callable[[float, State, World], None]
+"""Optional per-step observer ``on_step(t, state, world)``: called once per trace row,
+after the row is recorded and before the world steps.  It may read the world (sim.render
+records poses) but must not change it."""
+
+
 def _tunnelling(s: State, spec: RunSpec) -> bool:
     terrain, r = spec.terrain, spec.vehicle.wheel_radius
     for x, _, z in s.wheel_pos:
@@ -66,8 +73,9 @@ def _tunnelling(s: State, spec: RunSpec) -> bool:
 class _Loop:
     """State of one run's control loop."""
 
-    def __init__(self, client: int, spec: RunSpec):
+    def __init__(self, client: int, spec: RunSpec, on_step: StepHook | None = None):
         self.spec = spec
+        self.on_step = on_step
         veh, ter, nz = spec.vehicle, spec.terrain, spec.nuisance
         self.veh, self.ter = veh, ter
         self.world = World(client, veh, ter, spec.physics_dt_s, spec.substeps,
@@ -231,6 +239,8 @@ class _Loop:
             end = self._transitions(k, t, s)
             torque, u = self._commands(t, s, v, d_lip)
             self.trace.append(t, self.phase, s, torque, u, self.world.element_u)
+            if self.on_step is not None:
+                self.on_step(t, s, self.world)
             self._bookkeeping(t, s)
             if _tunnelling(s, self.spec):
                 ev["reason"] = "tunnelling"
@@ -243,11 +253,13 @@ class _Loop:
             k += 1
 
 
-def execute(client: int, spec: RunSpec, raw: dict) -> Run:
-    """Run ``spec`` in connection ``client``; blow-ups end the run, never the session."""
+def execute(client: int, spec: RunSpec, raw: dict, on_step: StepHook | None = None) -> Run:
+    """Run ``spec`` in connection ``client``; blow-ups end the run, never the session.
+
+    ``on_step`` (optional, read-only) observes every step; without it nothing changes."""
     loop = None
     try:
-        loop = _Loop(client, spec)
+        loop = _Loop(client, spec, on_step)
         loop.run()
         events = loop.events
     except Exception as exc:   # a run that blows up is recorded, never raised

@@ -12,7 +12,7 @@ from collections.abc import Mapping
 
 import pybullet as pb
 
-from sim.run import Run, execute
+from sim.run import Run, StepHook, execute
 from sim.spec import RunSpec, parse_run_spec
 
 
@@ -25,8 +25,9 @@ class Session:
         """Parse a run spec against this session (raises ValueError naming the field)."""
         return parse_run_spec(spec, self.nuisance)
 
-    def run(self, spec: Mapping) -> Run:
-        return execute(self.client, self.validate(spec), dict(spec))
+    def run(self, spec: Mapping, on_step: StepHook | None = None) -> Run:
+        """Run one spec; ``on_step`` (optional) observes every step (sim.run.StepHook)."""
+        return execute(self.client, self.validate(spec), dict(spec), on_step)
 
     def close(self) -> None:
         if self.client is not None:

@@ -2,8 +2,8 @@
 
 Order: provenance (protocol hash, freeze, code version, packages), deviations, excluded
 and incomplete records, design check, the paper-claims table, the contrast table, the
-static-authority summary (Table I analogue), the figures (or why each is skipped), and
-the Parquet files read.
+static-authority summary (Table I analogue), the figures (or why each is skipped), the
+replays (side-view frame strips of re-simulated runs), and the Parquet files read.
 """
 
 from importlib import metadata
@@ -15,6 +15,7 @@ from pipeline import design, freeze, layout, provenance
 from pipeline.report import claims, contrasts, figures, html, inputs, integrity, latex, markdown
 from pipeline.report import static as static_mod
 from pipeline.report.document import Block, Figure, Heading, Table, Text
+from pipeline.report.replays import replay_blocks
 
 
 def _relative(path: str) -> Path:
@@ -149,6 +150,7 @@ def document(protocol, out: Path) -> list[Block]:
                          f"Settled ride height and pitch per arm versus neutral, {study_id}")]
     data = figures.FigureInputs(protocol, studies, effects, inputs.condition_table(protocol))
     blocks += figure_blocks(data, figures_dir)
+    blocks += replay_blocks(protocol, figures_dir, FIGURES.as_posix())
     sources = [layout.STUDY_RUNS.format(study=s) for s in studies]
     sources += [layout.STUDY_EFFECTS.format(study=s) for s in studies]
     blocks += [Heading(2, "Sources"),

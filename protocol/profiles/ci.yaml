@@ -5,3 +5,5 @@ description: >
   calibration and of DART versus DART-S on that calibration
 studies: [ci_static, ci_jump, ci_calibration, ci_selector]
 claims: [ci_static, ci_jump, ci_selector]
+replays:
+  - {study: ci_selector, condition: a20_r1_v8, arms: [dart, dart_s], session: 1, pair: 1}

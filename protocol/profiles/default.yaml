@@ -7,3 +7,7 @@ description: >
 studies: [static_authority, first_contact_35_13, post_touchdown_35_13, calibration_tabletop,
           dart_s_35_13]
 claims: [first_contact, post_touchdown, dart_s]
+# Side-view replays (results/replays/, report section "Replays"): re-simulated from the
+# session spec and verified against the recorded events.
+replays:
+  - {study: dart_s_35_13, condition: a35_v13, arms: [dart, dart_s], session: 1, pair: 1}

@@ -4,7 +4,7 @@ import re
 
 import yaml
 
-from pipeline import layout, protocol
+from pipeline import layout, protocol, replays
 from pipeline.report import claims
 
 from .conftest import snakemake
@@ -26,7 +26,8 @@ def test_report_files_exist(ci_run):
     assert {"contrasts.tex", "claims.tex", "runs.tex", "exclusions.tex", "design.tex",
             "static_authority_ci_static.tex"} <= tables
     figures = {p.name for p in (ci_run / layout.REPORT_FIGURES).glob("*.png")}
-    assert figures == {"outcome_rates.png", "stroke_traces.png"}
+    assert figures == {"outcome_rates.png", "stroke_traces.png",
+                       "replay_ci_selector_a20_r1_v8_s1_p1.png"}
     for name in figures:
         assert (ci_run / layout.REPORT_FIGURES / name).read_bytes()[:4] == b"\x89PNG"
     text = (ci_run / layout.REPORT).read_text()
@@ -69,7 +70,7 @@ def test_html_is_self_contained(ci_run):
     page = (ci_run / layout.REPORT_HTML).read_text()
     assert not re.search(r"https?://|<link|<script|@import|url\(", page)
     sources = re.findall(r'src="([^"]*)"', page)
-    assert len(sources) == 2 and all(s.startswith("data:image/png;base64,") for s in sources)
+    assert len(sources) == 3 and all(s.startswith("data:image/png;base64,") for s in sources)
     assert all(cid in page for cid in _contrast_ids(ci_run))
 
 
@@ -77,3 +78,20 @@ def test_snakemake_report_with_captions(ci_run):
     snakemake(ci_run, "--report", "results/report/snakemake.html")
     page = (ci_run / "results" / "report" / "snakemake.html").read_text()
     assert "outcome_rates" in page and "Wilson" in page
+
+
+def test_replay_is_drawn_verified_and_in_the_report(ci_run):
+    proto = protocol.load("ci", ci_run / "protocol")
+    entries = replays.entries(proto)
+    assert [(e["study"], e["arms"]) for e in entries] == [("ci_selector", ["dart", "dart_s"])]
+    path = ci_run / replays.path_of(entries[0])
+    assert path.read_bytes()[:4] == b"\x89PNG"
+    log = (ci_run / layout.LOGS / "replay" / "ci_selector" / "a20_r1_v8_s1_p1.log").read_text()
+    assert log.count("replay matches the record") == 2
+    section = _section((ci_run / layout.REPORT).read_text(), "Replays")
+    assert "figures/replay_ci_selector_a20_r1_v8_s1_p1.png" in section
+    assert "session 1, pair 1: arms dart, dart_s" in section
+    assert "verified against the recorded events" in section
+    html = (ci_run / layout.REPORT_HTML).read_text()
+    replay_html = html.split("<h2>Replays</h2>")[1].split("<h2>")[0]
+    assert replay_html.count('src="data:image/png;base64,') == 1

@@ -13,6 +13,7 @@ import pyarrow.parquet as pq
 import pytest
 
 from pipeline import calibration, layout, protocol
+from pipeline import replays as replays_mod
 from pipeline.provenance import read_provenance, write_table
 from sim.control.latch import selector_columns
 from sim.control.selector import audit_columns
@@ -132,8 +133,11 @@ def test_changed_calibration_table_reruns_only_the_selector_study(ci_run, tmp_pa
     changed = {p for p in before if after[p] != before[p]}
     # the report (downstream of every study) is rewritten as a whole
     assert Path(layout.REPORT) in changed
+    replays = [replays_mod.path_of(e) for e in replays_mod.entries(_protocol(workdir))
+               if e["study"] == "ci_selector"]
+    assert replays
     assert {p for p in changed if not p.is_relative_to(layout.REPORT_DIR)} == \
-        {Path(p) for p in _selector_outputs(workdir)}
+        {Path(p) for p in [*_selector_outputs(workdir), *replays]}
     spec = json.loads((workdir / _selector_outputs(workdir)[0]).read_text())
     assert spec["provenance"]["calibration"]["sha256"]["calmap"] == calibration.digest(frame)
 

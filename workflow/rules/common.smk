@@ -6,7 +6,7 @@ import shlex
 import sys
 from pathlib import Path
 
-from pipeline import calibration, layout
+from pipeline import calibration, layout, replays
 
 # Jobs run with the Python of the environment running Snakemake (the venv of `make run`),
 # named by its prefix so that `snakemake`, `python -m snakemake` and `.venv/bin/python3`
@@ -69,3 +69,9 @@ def calibration_inputs(wildcards):
     if calibration_id is None:
         return []
     return expand(layout.CALIBRATION_TABLE, study=calibration_id, table=calibration.TABLES)
+
+
+def replay_spec(wildcards):
+    """Input function: the session spec a replay (replay.smk) re-simulates."""
+    return layout.SPEC.format(study=wildcards.study, condition=wildcards.condition,
+                              session=wildcards.session)

@@ -11,6 +11,7 @@ rule report:
         CHECK,
         runs=expand(layout.STUDY_RUNS, study=list(PROTOCOL.studies)),
         effects=expand(layout.STUDY_EFFECTS, study=list(PROTOCOL.studies)),
+        replays=REPLAYS,
         code=ANALYSIS_CODE + PIPELINE_CODE + REPORT_CODE,
     output:
         md=report(layout.REPORT, caption="../report/report_md.rst", category="Report"),

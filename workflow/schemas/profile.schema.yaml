@@ -19,3 +19,22 @@ properties:
     type: array
     uniqueItems: true
     items: {type: string, pattern: "^[a-z][a-z0-9_]*$"}
+  replays:
+    description: >
+      runs re-simulated and drawn as a side-view frame strip (results/replays/; report
+      section "Replays"): the listed arms of one pair of one session of a study condition
+    type: array
+    items:
+      type: object
+      additionalProperties: false
+      required: [study, condition, arms, session, pair]
+      properties:
+        study: {type: string, pattern: "^[a-z][a-z0-9_]*$"}
+        condition: {type: string, pattern: "^[a-z][a-z0-9_]*$"}
+        arms:
+          type: array
+          minItems: 1
+          uniqueItems: true
+          items: {type: string, pattern: "^[a-z][a-z0-9_]*$"}
+        session: {type: integer, minimum: 1}
+        pair: {type: integer, minimum: 1}

@@ -13,7 +13,7 @@ properties:
   study:
     allOf:
       - $ref: "#/$defs/id"
-      - not: {enum: [traces, sessions, specs, logs, protocol, report]}
+      - not: {enum: [traces, sessions, specs, logs, protocol, report, replays]}
     description: equals the file name; not a name reserved by results/
   description: {type: string, minLength: 1}
   seed:

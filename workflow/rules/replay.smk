@@ -1,0 +1,37 @@
+"""Replays: side-view frame strips of the runs the profile lists under `replays:`.
+
+Each strip re-simulates the listed arms of one pair from its session spec and is refused
+unless the re-simulated events equal the study's run-table rows (pipeline/replays.py).
+"""
+
+
+REPLAYS = [replays.path_of(entry) for entry in replays.entries(PROTOCOL)]
+
+
+rule replay:
+    input:
+        CHECK,
+        spec=replay_spec,
+        runs=layout.STUDY_RUNS,
+        code=SIM_CODE + PIPELINE_CODE,
+    output:
+        layout.REPLAY,
+    params:
+        python=PYTHON,
+        profile=PROFILE,
+    log:
+        log_file("replay", "{study}/{condition}_s{session}_p{pair}"),
+    wildcard_constraints:
+        study=one_of(list(PROTOCOL.studies)),
+        condition=ID_PATTERN,
+        session=r"\d+",
+        pair=r"\d+",
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
+    shell:
+        "{params.python} -m pipeline replay --profile {params.profile}"
+        " --study {wildcards.study} --condition {wildcards.condition}"
+        " --session {wildcards.session} --pair {wildcards.pair} --spec {input.spec}"
+        " --runs {input.runs} --out {output} > {log} 2>&1"
