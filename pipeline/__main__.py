@@ -12,6 +12,8 @@
                                --out results/S/decisions.parquet
     python -m pipeline boundary --profile P --study S --runs results/S/runs.parquet
                                --out results/S/boundary.parquet
+    python -m pipeline replay  --profile P --study S --condition C --session N --pair P
+                               --spec F.json --runs results/S/runs.parquet --out F.png
     python -m pipeline report  --profile P --out results/report
 
 Every command except ``freeze`` loads the profile, validates it and refuses to run
@@ -171,6 +173,13 @@ def cmd_boundary(args) -> None:
         endpoint=block["endpoint"], selection=json.loads(
             json.dumps(selection.as_record(), default=stage2._plain))))
     print(selection.reason)
+def cmd_replay(args) -> None:
+    """Re-simulate one replay of the profile, verify it against the record, draw it."""
+    from pipeline import replays
+
+    proto = _frozen(args)
+    entry = replays.find(proto, args.study, args.condition, args.session, args.pair)
+    replays.render(proto, entry, Path(args.spec), Path(args.runs), args.out)
 
 
 def cmd_report(args) -> None:
@@ -197,6 +206,8 @@ def parser() -> argparse.ArgumentParser:
                 ("effects", cmd_effects, ("study", "runs")),
                 ("decisions", cmd_decisions, ("study", "runs")),
                 ("boundary", cmd_boundary, ("study", "runs")),
+                ("replay", cmd_replay, ("study", "condition", "session", "pair", "spec",
+                                        "runs")),
                 ("report", cmd_report, ()))
     for name, func, extra in commands:
         p = sub.add_parser(name, help=(func.__doc__ or name))
@@ -204,7 +215,8 @@ def parser() -> argparse.ArgumentParser:
         if name != "calibrate":
             p.add_argument("--out", type=Path, required=name != "check")
         for arg in extra:
-            p.add_argument(f"--{arg}", required=True, type=int if arg == "session" else str)
+            p.add_argument(f"--{arg}", required=True,
+                           type=int if arg in ("session", "pair") else str)
         p.set_defaults(func=func)
     return top
 

@@ -6,3 +6,5 @@ description: >
   boundary-location scan (stage 1)
 studies: [ci_static, ci_jump, ci_calibration, ci_selector, ci_boundary]
 claims: [ci_static, ci_jump, ci_selector]
+replays:
+  - {study: ci_selector, condition: a20_r1_v8, arms: [dart, dart_s], session: 1, pair: 1}
