@@ -73,7 +73,9 @@ def test_html_is_self_contained(ci_run):
     page = (ci_run / layout.REPORT_HTML).read_text()
     assert not re.search(r"https?://|<link|<script|@import|url\(", page)
     sources = re.findall(r'src="([^"]*)"', page)
-    assert len(sources) == 3 and all(s.startswith("data:image/png;base64,") for s in sources)
+    figures = list((ci_run / layout.REPORT_FIGURES).glob("*.png"))
+    assert len(sources) == len(figures) > 0     # every figure embedded, nothing linked
+    assert all(s.startswith("data:image/png;base64,") for s in sources)
     assert all(cid in page for cid in _contrast_ids(ci_run))
 
 
