@@ -32,6 +32,16 @@ controllers:
     airborne: none
     speed_gate: false
     params: {preset_u: [-1.0, -1.0, -1.0, -1.0]}
+  timed:
+    description: timed preset alone (lip-relative release pulse, vehicle.yaml t_lead defaults), no airborne control
+    action: timed
+    airborne: none
+    speed_gate: false
+  torque_bias:
+    description: same-hardware baseline, fore/aft drive split on the ramp face (vehicle.yaml torque_split_front), no preset
+    action: torque_bias
+    airborne: none
+    speed_gate: false
   dart:
     description: DART airborne law (guarded), neutral ground action, no speed gate
     action: neutral
@@ -48,6 +58,17 @@ controllers:
     action: timed
     airborne: dart
     speed_gate: false
+  dart_unguarded:
+    description: DART airborne law without the 200 rad/s spin guard (guard ablation)
+    action: neutral
+    airborne: dart_unguarded
+    speed_gate: false
+  static_dart_unguarded:
+    description: static nose-up preset, then the unguarded DART airborne law (guard ablation)
+    action: static
+    airborne: dart_unguarded
+    speed_gate: false
+    params: {preset_u: [1.0, 1.0, -1.0, -1.0]}
   # DART-S (SPEC §6): the selector picks neutral / static / timed at the latch, DART flies.
   # delta_angle_deg / delta_speed_mps = the perturbation-audit bounds (SPEC §11: ±0.5°,
   # ±0.2 m/s); n_min = 2 m/s² (SPEC §6, R = 35 m ladder; g cos α on a tabletop is far above).

@@ -12,3 +12,9 @@ gate_sets:
     loso: false
     hard_limit_221_2: true
     complete_window: false
+  audit:                     # guard ablation: the hard limit is the measured quantity, not a gate
+    speed_match_tol_mps: 0.1
+    timebase: true
+    loso: false
+    hard_limit_221_2: false
+    complete_window: false

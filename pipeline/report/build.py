@@ -12,6 +12,7 @@ from pathlib import Path
 import pandas as pd
 
 from pipeline import design, freeze, layout, provenance
+from pipeline.report import ablation as ablation_mod
 from pipeline.report import claims, contrasts, figures, html, inputs, integrity, latex, markdown
 from pipeline.report import static as static_mod
 from pipeline.report.document import Block, Figure, Heading, Table, Text
@@ -147,6 +148,7 @@ def document(protocol, out: Path) -> list[Block]:
                         f"-3.6 deg (front-up/rear-down preset and its mirror)."),
                    table(frame, f"static_authority_{study_id}",
                          f"Settled ride height and pitch per arm versus neutral, {study_id}")]
+    blocks += ablation_mod.section(protocol, studies, table)
     data = figures.FigureInputs(protocol, studies, effects, inputs.condition_table(protocol))
     blocks += figure_blocks(data, figures_dir)
     sources = [layout.STUDY_RUNS.format(study=s) for s in studies]

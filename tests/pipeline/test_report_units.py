@@ -153,3 +153,51 @@ def test_unknown_contrast_in_a_paper_claim_is_refused(protocol_dir):
     message = r"field 'claims\[0\]\.contrasts\[0\]': unknown contrast"
     with pytest.raises(ProtocolError, match=message):
         claims.check_references(protocol.load("ci", protocol_dir))
+
+
+def test_ablation_summary_medians_and_differences_to_all_on():
+    """Medians of the natural arm per (option set, condition), the paired preset shift, and
+    each minus the all-on row of the same condition (hand-computed)."""
+    from pipeline.report import ablation
+
+    def table(pitch_deg, contact_deg, preset_contact_deg):
+        rows = []
+        for i, (p, c, pc) in enumerate(zip(pitch_deg, contact_deg, preset_contact_deg,
+                                           strict=True)):
+            base = {"condition": "a35_v13", "session": 1 + i // 2, "pair": 1 + i % 2,
+                    "takeoff_v_mps": 11.0 + i, "takeoff_pitch_rate_radps": -0.5,
+                    "takeoff_wheel_speed_mean_radps": 60.0}
+            rows.append({**base, "arm": "natural", "takeoff_pitch_rad": math.radians(p),
+                         "first_contact_pitch_rad": math.radians(c)})
+            rows.append({**base, "arm": "preset", "takeoff_pitch_rad": math.radians(p + 3),
+                         "first_contact_pitch_rad": math.radians(pc)})
+        return pd.DataFrame(rows)
+
+    runs = {"ablation_all_on": table([36, 37, 38], [-8, -9, -7], [20, 21, 25]),
+            "ablation_no_tyre": table([35, 35, 36], [-12, -11, -13], [19, 22, 20])}
+    out = ablation.ablation_summary(runs, "natural", "preset",
+                                    {"ablation_all_on": "none", "ablation_no_tyre": "tyre"})
+    on, off = out.iloc[0], out.iloc[1]
+    assert (on["option_set"], off["option_set"], off["options_off"]) == ("all_on", "no_tyre",
+                                                                         "tyre")
+    assert on["natural_runs"] == 3 and on["takeoff_v_mps"] == 12.0
+    assert on["takeoff_pitch_deg"] == pytest.approx(37.0)
+    assert on["first_contact_pitch_deg"] == pytest.approx(-8.0)
+    assert on["takeoff_pitch_rate_degps"] == pytest.approx(math.degrees(-0.5))
+    assert on["preset_d_land_deg"] == pytest.approx(30.0)    # median of 28, 30, 32
+    assert off["d_takeoff_pitch_deg"] == pytest.approx(35.0 - 37.0)
+    assert off["d_first_contact_pitch_deg"] == pytest.approx(-12.0 - -8.0)
+    assert off["d_preset_d_land_deg"] == pytest.approx(33.0 - 30.0)  # 31, 33, 33
+    assert on["d_wheel_spin_mean_radps"] == 0.0
+
+
+def test_ablation_options_off_reads_the_vehicle_overrides():
+    from pipeline.report import ablation
+
+    assert ablation.options_off({}) == "none"
+    spec = {"vehicle_overrides": {"physics": {"tyre": {"enabled": False},
+                                              "aero": {"enabled": True}}}}
+    assert ablation.options_off(spec) == "tyre"
+    proto = protocol.load("default", REPO / "protocol")
+    assert ablation.ablation_studies(proto)[0] == "ablation_all_on"
+    assert len(ablation.ablation_studies(proto)) == 5

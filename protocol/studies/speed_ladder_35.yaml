@@ -1,0 +1,22 @@
+# 35 deg tabletop speed ladder (SPEC section 11, paper Fig. 4: 10/11/11.5/12/13 m/s, 30 pairs
+# each): natural versus static nose-up preset, 10 x 3 per speed. The paper's prespecified
+# valley contrasts (global and local: differences of preset effects between speeds) cannot be
+# expressed yet (docs/pipeline.md section 10); the per-speed rows are what the format states.
+study: speed_ladder_35
+description: >
+  35 deg tabletop at 10/11/11.5/12/13 m/s: natural versus static nose-up preset; 10 sessions x 3 pairs.
+seed: 2011
+noise: standard
+sessions: 10
+pairs_per_session: 3
+timeout_s: 30.0
+physics_dt_s: 0.001
+conditions:
+  - {id: a35_v10, terrain: tabletop_35, entry_speed_mps: 10.0}
+  - {id: a35_v11, terrain: tabletop_35, entry_speed_mps: 11.0}
+  - {id: a35_v11_5, terrain: tabletop_35, entry_speed_mps: 11.5}
+  - {id: a35_v12, terrain: tabletop_35, entry_speed_mps: 12.0}
+  - {id: a35_v13, terrain: tabletop_35, entry_speed_mps: 13.0}
+arms:
+  - {id: natural, controller: neutral}
+  - {id: preset, controller: static_nose_up}

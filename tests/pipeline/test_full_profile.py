@@ -1,0 +1,46 @@
+"""The `full` profile (issue 6 item 1): it loads, validates, is frozen and passes the
+design check, without running anything."""
+
+from pipeline import design, freeze, protocol
+from pipeline.report import claims
+
+from .conftest import REPO
+
+CONFIRMATORY_8X3 = {"boundary", "timing_11_5", "washboard"}
+
+
+def test_full_profile_loads_validates_and_passes_the_design_check():
+    proto = protocol.load("full", REPO / "protocol")
+    freeze.verify(proto)
+    rows = design.check(proto)
+    alpha = proto.analysis["alpha"]
+    assert all(r["holm_bound"] < alpha for r in rows if r["status"] == "confirmatory")
+    assert {r["family"] for r in rows} == set(proto.families)
+    # every study of the default profile is in full; seeds are distinct across the profile
+    default = protocol.load("default", REPO / "protocol")
+    assert set(default.studies) <= set(proto.studies)
+    seeds = [s["seed"] for s in proto.studies.values()]
+    assert len(seeds) == len(set(seeds))
+
+
+def test_full_profile_runs_the_paper_n():
+    """Confirmatory selector/timing/washboard studies at 8 x 3; N = 30 studies at 10 x 3;
+    the Holm bound of the 40/13 boundary row is the paper's 3 x 2/2^8 = 0.0234."""
+    proto = protocol.load("full", REPO / "protocol")
+    for family in CONFIRMATORY_8X3:
+        study = proto.studies[proto.families[family]["study"]]
+        assert (study["sessions"], study["pairs_per_session"]) == (8, 3)
+    for study_id in ("speed_ladder_35", "cross_geometry_13", "kicker_r35_ladder",
+                     "kicker_r22_ladder", "kicker_2x2", "stroke_r10_20_13", "ends_35_13"):
+        study = proto.studies[study_id]
+        assert study["sessions"] * study["pairs_per_session"] == 30
+    rows = {r["contrast"]: r for r in design.design_rows(proto)}
+    assert rows["bd_ok_dart_s_vs_dart_a40_v13"]["holm_bound"] == 3 * 2 / 2**8
+    assert rows["tm_ok_t035_vs_static"]["holm_bound"] == 2 * 2 / 2**8
+
+
+def test_every_paper_contrast_is_defined_in_the_full_profile():
+    proto = protocol.load("full", REPO / "protocol")
+    defined = {c["id"] for f in proto.families.values() for c in f["contrasts"]}
+    for claim in claims.paper_claims(proto):
+        assert set(claim["contrasts"]) <= defined, claim["id"]
