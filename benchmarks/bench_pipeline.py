@@ -13,7 +13,6 @@ a share of the DAG's wall time.
 from __future__ import annotations
 
 import argparse
-import shutil
 import subprocess
 import sys
 import tempfile
@@ -23,17 +22,9 @@ from pathlib import Path
 import pyarrow.parquet as pq
 
 ROOT = Path(__file__).resolve().parents[1]
-COPIED = ("Snakefile", "workflow", "pipeline", "protocol", "sim", "analysis")
+sys.path.insert(0, str(ROOT))
 
-
-def _copy_repo(target: Path) -> None:
-    ignore = shutil.ignore_patterns("__pycache__", "*.pyc")
-    for name in COPIED:
-        source = ROOT / name
-        if source.is_dir():
-            shutil.copytree(source, target / name, ignore=ignore)
-        else:
-            shutil.copy2(source, target / name)
+from tests.workflow.conftest import make_workdir  # noqa: E402  (the workflow tests' copy)
 
 
 def _timed(cmd: list[str], cwd: Path) -> float:
@@ -47,8 +38,7 @@ def main() -> None:
     ap.add_argument("--profile", default="ci", help="protocol profile (protocol/profiles/)")
     args = ap.parse_args()
     with tempfile.TemporaryDirectory(prefix="dart-s-bench-") as tmp:
-        work = Path(tmp)
-        _copy_repo(work)
+        work = make_workdir(Path(tmp))
         dag_wall = _timed([sys.executable, "-m", "snakemake", "--workflow-profile",
                            "workflow/profiles/default", "--cores", "1", "--config",
                            f"protocol_profile={args.profile}"], work)
