@@ -92,15 +92,25 @@ def test_slurm_records_equal_local_records(runs):
 
 
 def test_sessions_ran_as_grouped_slurm_jobs(runs):
-    """Every session went through sbatch, batched per study: ceil(sessions / PER_JOB)
-    submissions of each study's group, each with its slurm log, and nothing else
-    submitted (aggregation and report are local rules)."""
+    """Every session went through sbatch, batched per study: each study's group went out in
+    at least ceil(sessions / PER_JOB) and at most one submission per session (Snakemake
+    fills a group job from the sessions ready at that moment), some study was batched,
+    every submission has its slurm log, and besides the session groups only the replay
+    jobs (a re-simulation each) were submitted: aggregation and report are local rules."""
     _, slurm = runs
     log = max((slurm / ".snakemake" / "log").glob("*.snakemake.log")).read_text()
     submitted = re.findall(r"submitted with SLURM jobid (\d+) \(log: (\S+)\)", log)
-    per_study = Counter(p.parent.parent.parent.name.removeprefix("study=")
-                        for p in (slurm / "results" / "sessions").rglob("runs.parquet"))
-    assert max(per_study.values()) > PER_JOB
-    assert len(submitted) == sum(math.ceil(n / PER_JOB) for n in per_study.values()), submitted
+    sessions = Counter(p.parent.parent.parent.name.removeprefix("study=")
+                       for p in (slurm / "results" / "sessions").rglob("runs.parquet"))
+    jobs = Counter()
     for _, path in submitted:
-        assert "group_sessions_" in path and Path(path).is_file(), path
+        assert Path(path).is_file(), path
+        if "/rule_replay/" in path:
+            continue
+        group = re.search(r"/group_sessions_([a-z0-9_]+?)_session_session_spec/", path)
+        assert group, f"submitted but neither a session group nor a replay: {path}"
+        jobs[group[1]] += 1
+    assert set(jobs) == set(sessions), (jobs, sessions)
+    for study, n in sessions.items():
+        assert math.ceil(n / PER_JOB) <= jobs[study] <= n, (study, jobs[study], n)
+    assert any(jobs[study] < n for study, n in sessions.items()), (jobs, sessions)
