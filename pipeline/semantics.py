@@ -21,6 +21,19 @@ def _unique(items: list[dict], key: str, file: str, where: str) -> None:
                                 f"'{item[key]}' appears {counts[item[key]]} times")
 
 
+def _check_arm_pair(block: dict, keys: tuple[str, str], arms: set[str], study_id: str,
+                    file: str, where: str, differ_rule: str) -> None:
+    """``block[keys[0]]`` and ``block[keys[1]]`` name two different arms of the study."""
+    for key in keys:
+        if block[key] not in arms:
+            raise ProtocolError(file, f"{where}.{key}", "unknown arm",
+                                f"'{block[key]}' is not an arm of study '{study_id}' "
+                                f"(arms: {', '.join(sorted(arms))})")
+    if block[keys[0]] == block[keys[1]]:
+        raise ProtocolError(file, f"{where}.{keys[1]}", differ_rule,
+                            f"both are '{block[keys[0]]}'")
+
+
 def _file_named(protocol, rel: str, key: str) -> None:
     document = protocol.documents[rel]
     stem = rel.rpartition("/")[2].removesuffix(".yaml")
@@ -228,16 +241,8 @@ def check_boundary(protocol, study_id: str) -> None:
     file = protocol.path(rel)
     study = protocol.documents[rel]
     block = study["boundary"]
-    arms = sorted(a["id"] for a in study["arms"])
-    for key in ("baseline_arm", "treatment_arm"):
-        if block[key] not in arms:
-            raise ProtocolError(file, f"boundary.{key}", "unknown arm",
-                                f"'{block[key]}' is not an arm of study '{study_id}' "
-                                f"(arms: {', '.join(arms)})")
-    if block["baseline_arm"] == block["treatment_arm"]:
-        raise ProtocolError(file, "boundary.treatment_arm",
-                            "baseline and treatment arms must differ",
-                            f"both are '{block['baseline_arm']}'")
+    _check_arm_pair(block, ("baseline_arm", "treatment_arm"), {a["id"] for a in study["arms"]},
+                    study_id, file, "boundary", "baseline and treatment arms must differ")
     if block["endpoint"] not in boundary.ENDPOINTS:
         raise ProtocolError(file, "boundary.endpoint",
                             "must be a binary success endpoint of the run table",
@@ -286,14 +291,8 @@ def check_family(protocol, family_id: str, seen_contrasts: dict[str, str]) -> No
             raise ProtocolError(file, f"{where}.condition", "unknown condition",
                                 f"'{contrast['condition']}' is not a condition of study "
                                 f"'{family['study']}'")
-        for key in ("arm_a", "arm_b"):
-            if contrast[key] not in arms:
-                raise ProtocolError(file, f"{where}.{key}", "unknown arm",
-                                    f"'{contrast[key]}' is not an arm of study "
-                                    f"'{family['study']}' (arms: {', '.join(sorted(arms))})")
-        if contrast["arm_a"] == contrast["arm_b"]:
-            raise ProtocolError(file, f"{where}.arm_b", "arms of a contrast must differ",
-                                f"both are '{contrast['arm_a']}'")
+        _check_arm_pair(contrast, ("arm_a", "arm_b"), arms, family["study"], file, where,
+                        "arms of a contrast must differ")
         if contrast["gates"] not in protocol.gate_sets:
             raise ProtocolError(file, f"{where}.gates", "unknown gate set",
                                 f"'{contrast['gates']}' is not in {protocol.path('gates.yaml')}")

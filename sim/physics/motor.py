@@ -20,10 +20,6 @@ class Motor:
     peak_torque_nm: float
     peak_power_w: float
 
-    @property
-    def base_speed_radps(self) -> float:
-        return self.peak_power_w / self.peak_torque_nm
-
 
 def limit(p: Motor, torque_nm: float, spin_radps: float) -> float:
     """``torque_nm`` clipped to the motor envelope at ``spin_radps`` (N·m)."""
