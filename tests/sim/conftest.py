@@ -3,12 +3,17 @@ deterministic, so a cached run is the run)."""
 
 from __future__ import annotations
 
+import contextlib
 import copy
 import json
 
+import pybullet as pb
 import pytest
 
 import sim
+from sim.terrain import build_terrain, load_mesh_defaults
+from sim.vehicle import Vehicle
+from sim.world import World
 
 TABLETOP_35 = {"profile": "tabletop", "angle_deg": 35.0, "rise_m": 3.0,
                "fillet_radius_m": 10.0, "lip_radius_m": None, "lip_arc_m": None,
@@ -44,3 +49,18 @@ def run_cached():
             _CACHE[key] = sim.simulate(spec)
         return _CACHE[key]
     return _run
+
+
+@contextlib.contextmanager
+def zero_g_world(vehicle: Vehicle):
+    """A world without gravity, the car placed 5 m above flat ground, rolling at 0: in
+    flight for as long as a test steps it (momentum exchange, motor envelope, spin-down)."""
+    client = pb.connect(pb.DIRECT)
+    try:
+        world = World(client, vehicle,
+                      build_terrain({"profile": "flat"}, load_mesh_defaults()), 0.001, 10,
+                      gravity=0.0)
+        world.place(0.0, 0.0, height=5.0)
+        yield world
+    finally:
+        pb.disconnect(physicsClientId=client)

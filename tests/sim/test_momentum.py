@@ -7,9 +7,8 @@ import numpy as np
 import pybullet as pb
 import pytest
 
-from sim.terrain import build_terrain, load_mesh_defaults
 from sim.vehicle import load_vehicle
-from sim.world import World
+from tests.sim.conftest import zero_g_world
 
 
 def angular_momentum(client: int, body: int, joints: tuple[int, ...]) -> np.ndarray:
@@ -34,17 +33,14 @@ def angular_momentum(client: int, body: int, joints: tuple[int, ...]) -> np.ndar
     return total
 
 
-@pytest.fixture()
-def zero_g_world():
-    client = pb.connect(pb.DIRECT)
+@pytest.fixture(name="zero_g_world")
+def zero_g_world_fixture():
     veh = load_vehicle()
-    world = World(client, veh, build_terrain({"profile": "flat"}, load_mesh_defaults()),
-                  0.001, 10, gravity=0.0)
-    world.place(0.0, 0.0, height=5.0)
-    for j in world.susp_joints:   # springs unloaded in zero g: start at the free extension
-        pb.resetJointState(world.body, j, veh.free_extension, 0.0, physicsClientId=client)
-    yield world
-    pb.disconnect(physicsClientId=client)
+    with zero_g_world(veh) as world:
+        for j in world.susp_joints:   # springs unloaded in zero g: start at free extension
+            pb.resetJointState(world.body, j, veh.free_extension, 0.0,
+                               physicsClientId=world.client)
+        yield world
 
 
 def test_wheel_torque_pulse_changes_pitch_rate_by_momentum_exchange(zero_g_world):

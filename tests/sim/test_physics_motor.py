@@ -2,13 +2,11 @@
 peak torque to the base speed, constant power above, so airborne authority falls as the
 wheels spin up (paper: 1200 N·m effective airborne bound, 350 N·m plateau)."""
 
-import pybullet as pb
 import pytest
 
 from sim.physics.motor import limit
-from sim.terrain import build_terrain, load_mesh_defaults
 from sim.vehicle import load_vehicle
-from sim.world import World
+from tests.sim.conftest import zero_g_world
 
 
 def test_envelope_values():
@@ -23,19 +21,12 @@ def test_envelope_values():
 
 def _spin_up(motor_on: bool):
     """Zero g, +1200 N·m on all wheels from rest for 0.3 s: wheel spin per control step."""
-    client = pb.connect(pb.DIRECT)
-    try:
-        veh = load_vehicle({"physics": {"motor": {"enabled": motor_on}}})
-        world = World(client, veh, build_terrain({"profile": "flat"}, load_mesh_defaults()),
-                      0.001, 10, gravity=0.0)
-        world.place(0.0, 0.0, height=5.0)
+    with zero_g_world(load_vehicle({"physics": {"motor": {"enabled": motor_on}}})) as world:
         spins = [world.state().wheel_speed[0]]
         for _ in range(30):
             world.step([1200.0] * 4, [0.0] * 4)
             spins.append(world.state().wheel_speed[0])
         return spins
-    finally:
-        pb.disconnect(physicsClientId=client)
 
 
 def test_power_limit_lowers_airborne_wheel_acceleration_at_high_spin():

@@ -6,9 +6,8 @@ import pybullet as pb
 import pytest
 
 from sim.physics.wheel_drag import drag_torque
-from sim.terrain import build_terrain, load_mesh_defaults
 from sim.vehicle import load_vehicle
-from sim.world import World
+from tests.sim.conftest import zero_g_world
 
 
 def test_drag_torque_opposes_spin():
@@ -20,20 +19,14 @@ def test_drag_torque_opposes_spin():
 
 def _coast(drag_on: bool):
     """Zero g, wheels spinning at 100 rad/s relative to the body, 1 s coasting."""
-    client = pb.connect(pb.DIRECT)
-    try:
-        veh = load_vehicle({"physics": {"wheel_drag": {"enabled": drag_on}}})
-        world = World(client, veh, build_terrain({"profile": "flat"}, load_mesh_defaults()),
-                      0.001, 10, gravity=0.0)
-        world.place(0.0, 0.0, height=5.0)
+    veh = load_vehicle({"physics": {"wheel_drag": {"enabled": drag_on}}})
+    with zero_g_world(veh) as world:
         for j in world.wheel_joints:
-            pb.resetJointState(world.body, j, 0.0, 100.0, physicsClientId=client)
+            pb.resetJointState(world.body, j, 0.0, 100.0, physicsClientId=world.client)
         s0 = world.state()
         for _ in range(100):
             world.step([0.0] * 4, [0.0] * 4)
         return veh, s0, world.state()
-    finally:
-        pb.disconnect(physicsClientId=client)
 
 
 def test_spin_down_slows_the_wheels_and_the_body_gets_the_reaction():
