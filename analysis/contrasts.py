@@ -393,8 +393,30 @@ def _evaluate_contrast(runs, spec: ContrastSpec, n_resamples: int, seed) -> dict
     return row
 
 
+def _not_run_row(spec: ContrastSpec, reason: str) -> dict:
+    """The row of a prespecified contrast that has no data by design (a located condition
+    whose stage 1 chose no point): no pairs, no statistics, no gate passes."""
+    row = {"id": spec.id, "family": spec.family, "status": spec.status,
+           "condition": spec.condition, "arm_a": spec.arm_a, "arm_b": spec.arm_b,
+           "endpoint": spec.endpoint, "alternative": spec.alternative, "binary": False,
+           "n_pairs": 0, "n_sessions": 0, "arms": list(spec.arms),
+           "weights": [w for _, w in spec.weights], "k_by_arm": [],
+           "n_timebase_excluded_runs": 0, "n_timebase_excluded_pairs": 0,
+           "loso": False, "sessions": [], "session_effects": [],
+           "n_incomplete_window": 0, "gates_pass": False, "note": f"not run: {reason}"}
+    row |= dict.fromkeys(("k_a", "n_a", "k_b", "n_b", "n_over_125_7", "n_over_200",
+                          "n_over_221_2"), pd.NA)
+    row |= dict.fromkeys((*_ROW_NAN_STATS, "mean_a", "mean_b", "wilson_a_low",
+                          "wilson_a_high", "wilson_b_low", "wilson_b_high", "speed_diff_mps",
+                          "speed_diff_max_abs_mps"), math.nan)
+    row |= dict.fromkeys(("gate_speed_match", "gate_timebase", "gate_loso",
+                          "gate_complete_window", *(f"gate_{g}" for g in HARD_LIMIT_GATES)))
+    return row
+
+
 def contrast_table(runs: pd.DataFrame, contrasts: Iterable, alpha: float = 0.05,
-                   n_resamples: int = 10_000, seed: int | None = 0) -> pd.DataFrame:
+                   n_resamples: int = 10_000, seed: int | None = 0,
+                   not_run: Mapping[str, str] | None = None) -> pd.DataFrame:
     """One effects row per prespecified contrast (docs/interfaces.md §5; SPEC §9).
 
     Columns: the spec fields (``arm_a``/``arm_b`` None for a ``weights`` contrast);
@@ -415,6 +437,12 @@ def contrast_table(runs: pd.DataFrame, contrasts: Iterable, alpha: float = 0.05,
     The bootstrap of every row uses ``seed`` (rows do not depend on each other or on
     their order). A row without a p-value (fewer than two sessions left) enters its
     family's Holm adjustment with p = 1 (conservative) and gets ``p_holm`` NaN.
+
+    ``not_run`` maps contrast ids to the reason they have no data by design (a located
+    condition whose stage 1 found no point, docs/pipeline.md §6b): such a contrast is not
+    evaluated; its row has no statistics, ``gates_pass`` False, ``note`` "not run:
+    <reason>", and it counts in its family's Holm adjustment with p = 1, so the family
+    size stays the prespecified one.
     """
     specs = _parse_specs(contrasts, ContrastSpec.from_mapping)
     alpha = float(alpha)
@@ -422,7 +450,12 @@ def contrast_table(runs: pd.DataFrame, contrasts: Iterable, alpha: float = 0.05,
         raise ValueError(f"alpha must lie in (0, 1), got {alpha}")
     if not isinstance(runs, pd.DataFrame):
         raise ValueError("runs must be a pandas DataFrame (docs/interfaces.md §4)")
-    rows = [_evaluate_contrast(runs, s, n_resamples, seed) for s in specs]
+    not_run = dict(not_run or {})
+    unknown = sorted(set(not_run) - {s.id for s in specs})
+    if unknown:
+        raise ValueError(f"not_run names contrast(s) not in the specs: {unknown}")
+    rows = [_not_run_row(s, not_run[s.id]) if s.id in not_run
+            else _evaluate_contrast(runs, s, n_resamples, seed) for s in specs]
     table = pd.DataFrame(rows)
     table["p_holm"] = math.nan
     for _, idx in table.groupby("family", sort=False).groups.items():

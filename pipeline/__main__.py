@@ -101,7 +101,8 @@ def cmd_runs(args) -> None:
     recorded = extra.pop("calibration")
     if args.study in proto.selector_studies:
         extra["calibration"] = embedding.check_sessions(proto, args.study, recorded)
-    provenance.write_table(frame, args.out, provenance.make(proto, study=args.study, **extra))
+    provenance.write_table(frame, args.out, provenance.make(
+        proto, study=args.study, **extra, **tables.located_provenance(proto, args.study)))
 
 
 def cmd_calibrate(args) -> None:
@@ -129,6 +130,7 @@ def cmd_effects(args) -> None:
     effects = tables.effects_table(proto, args.study, runs)
     provenance.write_table(effects, args.out, provenance.make(
         proto, study=args.study, **_upstream(prov),
+        **tables.located_provenance(proto, args.study),
         bootstrap=proto.analysis["bootstrap"], alpha=proto.analysis["alpha"]))
 
 
@@ -155,12 +157,7 @@ def cmd_boundary(args) -> None:
     block = proto.studies[args.study]["boundary"]
     prov = tables.check_same_protocol(Path(args.runs), proto)
     runs = pq.read_table(args.runs).to_pandas()
-    rule = boundary.SelectionRule.from_protocol(
-        block["selection"], proto.path(f"studies/{args.study}.yaml"), "boundary.selection")
-    summary = boundary.scan_summary(runs, boundary.design_points(proto, args.study),
-                                    block["baseline_arm"], block["treatment_arm"],
-                                    block["endpoint"])
-    selection = boundary.largest_success_gap(summary, rule)
+    selection = boundary.select(proto, args.study, runs)
     table = selection.table.copy()
     chosen = selection.chosen["condition"] if selection.found else None
     table["chosen"] = table["condition"] == chosen

@@ -9,9 +9,9 @@ that rule, pure and exact:
   ≤ ``max_baseline_rate`` and treatment (preset + DART) rate ≥ ``min_treatment_rate``, the
   one with the largest rate difference k_b/n_b − k_a/n_a; ties by lowest speed, then lowest
   angle.  Rates are compared as exact fractions, so 2/8 and 3/12 tie.
-- ``most_negative_effect``: among ladder speeds whose preset effect on the landing
-  endpoint is negative, the most negative; ties by lowest speed (the paper's timing
-  valley, Sec. V, Fig. 4).
+- ``most_negative_effect``: among ladder speeds whose preset effect (treatment minus
+  baseline, session-equal, on the landing endpoint) is negative, the most negative; ties
+  by lowest speed (the paper's timing valley, Sec. V-B, Fig. 4).
 
 No eligible point is a legitimate outcome: the selection says so and names why, and the
 report prints "no boundary found in the scanned envelope".  A run counts as a success only
@@ -27,14 +27,17 @@ import pandas as pd
 
 from pipeline.errors import ProtocolError
 
-RULE_KINDS = ("largest_success_gap", "most_negative_effect")
+GRID_RULE, LADDER_RULE = "largest_success_gap", "most_negative_effect"
+RULE_KINDS = (GRID_RULE, LADDER_RULE)
 ENDPOINTS = ("post_touchdown_ok", "first_contact_ok", "window_complete", "liftoff")
-"""Binary success endpoints of the run table (analysis.endpoints) a scan may count."""
-STAGE1_RULES = ("largest_success_gap",)
-"""Rules a stage-1 grid scan applies (``most_negative_effect`` needs a speed ladder)."""
+"""Binary success endpoints of the run table (analysis.endpoints) a grid scan may count;
+a speed ladder's endpoint is any other (continuous) contrast endpoint."""
 NO_BOUNDARY = "no boundary found in the scanned envelope"
+NO_VALLEY = "no ladder speed has a negative preset effect"
 SUMMARY_COLUMNS = ("condition", "angle_deg", "speed_mps", "k_a", "n_a", "k_b", "n_b",
                    "rate_a", "rate_b", "gap", "eligible")
+LADDER_COLUMNS = ("condition", "angle_deg", "speed_mps", "n_pairs", "n_sessions", "effect",
+                  "ci_low", "ci_high", "eligible")
 
 
 @dataclass(frozen=True)
@@ -158,15 +161,40 @@ def largest_success_gap(summary: pd.DataFrame, rule: SelectionRule) -> Selection
     return Selection(rule, chosen, reason, table)
 
 
+def ladder_effects(runs: pd.DataFrame, points: Mapping[str, tuple[float, float]],
+                   arm_a: str, arm_b: str, endpoint: str, bootstrap: Mapping) -> pd.DataFrame:
+    """Per ladder speed: the session-equal paired effect of treatment ``arm_b`` minus
+    baseline ``arm_a`` on ``endpoint`` with its cluster-bootstrap 95 % interval
+    (``analysis.contrasts.contrast_table``, pairs with a time-base failure excluded), in
+    speed order; columns ``LADDER_COLUMNS`` without ``eligible``."""
+    from analysis.contrasts import contrast_table
+
+    ordered = sorted(points.items(), key=lambda kv: (kv[1][1], kv[0]))
+    specs = [{"id": f"ladder_{condition}", "family": "ladder", "status": "descriptive",
+              "condition": condition, "arm_a": arm_b, "arm_b": arm_a, "endpoint": endpoint,
+              "alternative": "two-sided"} for condition, _ in ordered]
+    rows = contrast_table(runs, specs, n_resamples=bootstrap["n_resamples"],
+                          seed=bootstrap["seed"])
+    return pd.DataFrame({
+        "condition": [c for c, _ in ordered],
+        "angle_deg": [float(p[0]) for _, p in ordered],
+        "speed_mps": [float(p[1]) for _, p in ordered],
+        "n_pairs": rows["n_pairs"].astype(int).to_numpy(),
+        "n_sessions": rows["n_sessions"].astype(int).to_numpy(),
+        **{k: rows[k].astype(float).to_numpy() for k in ("effect", "ci_low", "ci_high")}})
+
+
 def most_negative_effect(effects: pd.DataFrame, rule: SelectionRule) -> Selection:
     """Apply ``most_negative_effect`` to per-speed effects (columns condition, speed_mps,
-    effect): the speed where the preset's landing benefit is most negative."""
-    table = effects[["condition", "speed_mps", "effect"]].copy()
+    effect, others kept): the speed where the preset's landing benefit is most negative."""
+    table = effects.copy()
     table["eligible"] = table.effect.map(lambda e: not pd.isna(e) and e < 0.0)
     candidates = table[table.eligible].sort_values(["effect", "speed_mps"], kind="stable")
     if candidates.empty:
-        return Selection(rule, None, "no ladder speed has a negative preset effect", table)
-    chosen = _point(candidates.iloc[0], ("condition", "speed_mps", "effect"))
+        return Selection(rule, None, NO_VALLEY, table)
+    keys = tuple(k for k in ("condition", "angle_deg", "speed_mps", "effect")
+                 if k in table.columns)
+    chosen = _point(candidates.iloc[0], keys)
     ties = int((candidates.effect == chosen["effect"]).sum())
     reason = (f"most negative effect {chosen['effect']:.4g} among {len(candidates)} "
               f"negative speed(s)" + (f"; {ties} tied, lowest speed" if ties > 1 else ""))
@@ -180,3 +208,19 @@ def _point(row: pd.Series, keys: tuple[str, ...]) -> dict[str, Any]:
         value = row[key]
         out[key] = value.item() if hasattr(value, "item") else value
     return out
+
+
+def select(protocol, study_id: str, runs: pd.DataFrame) -> Selection:
+    """The stage-1 selection of a boundary study: its declared rule applied to the scan
+    summary (grid rule) or the per-speed effects (ladder rule) of its run table."""
+    block = protocol.studies[study_id]["boundary"]
+    rule = SelectionRule.from_protocol(block["selection"],
+                                       protocol.path(f"studies/{study_id}.yaml"),
+                                       "boundary.selection")
+    points = design_points(protocol, study_id)
+    arm_a, arm_b, endpoint = block["baseline_arm"], block["treatment_arm"], block["endpoint"]
+    if rule.kind == GRID_RULE:
+        return largest_success_gap(scan_summary(runs, points, arm_a, arm_b, endpoint), rule)
+    effects = ladder_effects(runs, points, arm_a, arm_b, endpoint,
+                             protocol.analysis["bootstrap"])
+    return most_negative_effect(effects, rule)

@@ -40,6 +40,10 @@ def session_spec(protocol, study_id: str, condition_id: str, session: int,
                             "unknown study", f"'{study_id}'")
     conditions = {c["id"]: c for c in study["conditions"]}
     file = protocol.path(f"studies/{study_id}.yaml")
+    state = protocol.located.get((study_id, condition_id))
+    if state is not None and condition_id not in conditions:
+        raise ProtocolError(file, "conditions", f"located condition not run ({state.status})",
+                            f"'{condition_id}' from '{state.source}': {state.reason}")
     if condition_id not in conditions:
         raise ProtocolError(file, "conditions", "unknown condition", f"'{condition_id}'")
     if not 1 <= session <= study["sessions"]:

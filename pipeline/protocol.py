@@ -14,6 +14,7 @@ from typing import Any
 import jsonschema
 import yaml
 
+from pipeline import located as located_mod
 from pipeline import semantics
 from pipeline.canonical import sha256_of
 from pipeline.errors import ProtocolError
@@ -102,11 +103,14 @@ def parse_file(root: Path, rel: str) -> Any:
 
 @dataclass(frozen=True)
 class Protocol:
-    """A validated protocol profile: ``documents`` maps closure paths to content."""
+    """A validated protocol profile: ``documents`` maps closure paths to content;
+    ``stage2_selections`` is the ``selections`` of ``protocol/stage2.lock`` when loaded
+    (not part of the hash: it resolves located conditions, ``pipeline.located``)."""
 
     profile: str
     root: Path
     documents: dict[str, Any] = field(repr=False)
+    stage2_selections: dict[str, Any] = field(default_factory=dict, repr=False)
 
     def path(self, rel: str) -> str:
         """Display path of a closure file (``protocol/studies/x.yaml``)."""
@@ -127,9 +131,28 @@ class Protocol:
         return self.documents[f"profiles/{self.profile}.yaml"]
 
     @property
-    def studies(self) -> dict[str, dict]:
-        """Selected studies by id, in profile order."""
+    def declared_studies(self) -> dict[str, dict]:
+        """Selected studies by id, in profile order, as written (located conditions
+        unresolved): what the semantic checks read."""
         return {s: self.documents[f"studies/{s}.yaml"] for s in self.profile_doc["studies"]}
+
+    @cached_property
+    def located(self) -> dict[tuple[str, str], located_mod.Located]:
+        """(study, condition) -> stage-2 state of every located condition."""
+        return located_mod.resolve(self, self.stage2_selections)
+
+    @cached_property
+    def studies(self) -> dict[str, dict]:
+        """Selected studies by id, in profile order, as run: a resolved located condition
+        carries the chosen stage-1 terrain and speed, a pending or point-less one is left
+        out (``pipeline.located``)."""
+        out = {}
+        for study_id, study in self.declared_studies.items():
+            if any(located_mod.is_located(c) for c in study["conditions"]):
+                study = {**study, "conditions": located_mod.resolved_conditions(
+                    self, study_id, self.located)}
+            out[study_id] = study
+        return out
 
     @property
     def calibration_studies(self) -> list[str]:
@@ -218,6 +241,8 @@ def load(profile: str, root: Path = PROTOCOL_DIR) -> Protocol:
             raise ProtocolError(str(root / prof_rel), f"{key}[{index}]", f"unknown {kind}",
                                 f"'{name}': no file {root / rel}")
         documents[rel] = parse_file(root, rel)
-    protocol = Protocol(profile, root, documents)
+    from pipeline import stage2
+
+    protocol = Protocol(profile, root, documents, stage2.read_lock(root)["selections"])
     semantics.check(protocol)
     return protocol

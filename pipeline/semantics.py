@@ -3,7 +3,7 @@
 import copy
 from collections import Counter
 
-from pipeline import boundary, calibration, platform
+from pipeline import boundary, calibration, located, platform
 from pipeline.errors import ProtocolError
 
 MIN_SESSIONS = 2
@@ -62,6 +62,14 @@ def check_study(protocol, study_id: str) -> None:
     _unique(study["arms"], "id", file, "arms")
     terrains = platform.terrain_profiles(protocol.terrain)
     for index, condition in enumerate(study["conditions"]):
+        if located.is_located(condition):
+            located.check_source(protocol, study_id, index)
+            for block in ("calibration", "boundary"):
+                if block in study:
+                    raise ProtocolError(file, f"conditions[{index}].located_from",
+                                        f"a study with a {block} block has no located "
+                                        "conditions", "its conditions are fixed points")
+            continue
         if condition["terrain"] not in terrains:
             raise ProtocolError(file, f"conditions[{index}].terrain", "unknown terrain",
                                 f"'{condition['terrain']}' is not in "
@@ -115,7 +123,7 @@ def check_seeds(protocol) -> None:
     calibration study and the studies it calibrates) share a session seed stream, even
     under a renaming of studies or conditions."""
     seen: dict[int, str] = {}
-    for study_id, study in protocol.studies.items():
+    for study_id, study in protocol.declared_studies.items():
         if study["seed"] in seen:
             raise ProtocolError(protocol.path(f"studies/{study_id}.yaml"), "seed",
                                 "duplicate study seed",
@@ -177,6 +185,21 @@ def check_calibration(protocol, study_id: str) -> None:
                             "it is the reference arm of every calibration pair")
 
 
+def _candidate_conditions(protocol, study_id: str):
+    """(field, condition, note) of every condition a study may run: a declared one
+    (field ``conditions[i].terrain``), and for a located one every condition of its
+    boundary study (field ``conditions[i].located_from``), since any may be chosen."""
+    for index, condition in enumerate(protocol.declared_studies[study_id]["conditions"]):
+        if not located.is_located(condition):
+            yield f"conditions[{index}].terrain", condition, ""
+            continue
+        source = condition["located_from"]
+        for candidate in protocol.declared_studies[source]["conditions"]:
+            yield (f"conditions[{index}].located_from", candidate,
+                   f" (condition '{candidate['id']}' of boundary study '{source}', which "
+                   "the located condition may take)")
+
+
 def check_selector_study(protocol, study_id: str) -> None:
     """Selector arms need ``calibrated_by`` (and it needs one): a calibration study of the
     profile that classes every condition's terrain; an arm's merged selector params must
@@ -198,24 +221,23 @@ def check_selector_study(protocol, study_id: str) -> None:
     if not selector_arms:
         raise ProtocolError(file, "calibrated_by", "the study has no selector arm",
                             "remove calibrated_by or add an arm with a selector controller")
-    if "calibration" not in protocol.studies.get(calibration_id, {}):
+    if "calibration" not in protocol.declared_studies.get(calibration_id, {}):
         raise ProtocolError(file, "calibrated_by", "unknown calibration study",
                             f"'{calibration_id}' is not a calibration study of profile "
                             f"'{protocol.profile}'")
-    classes = protocol.studies[calibration_id]["calibration"]["profile_classes"]
+    classes = protocol.declared_studies[calibration_id]["calibration"]["profile_classes"]
     calibrated = {p["profile_class"] for p in calibration.points(protocol,
                                                                  calibration_id).values()}
-    for index, condition in enumerate(study["conditions"]):
+    for where, condition, note in _candidate_conditions(protocol, study_id):
         cls = classes.get(condition["terrain"])
         if cls is None:
-            raise ProtocolError(file, f"conditions[{index}].terrain",
-                                "terrain has no profile class",
-                                f"'{condition['terrain']}' is not in calibration."
+            raise ProtocolError(file, where, "terrain has no profile class",
+                                f"'{condition['terrain']}'{note} is not in calibration."
                                 f"profile_classes of study '{calibration_id}'")
         if cls not in calibrated:
-            raise ProtocolError(file, f"conditions[{index}].terrain",
-                                "profile class not calibrated",
-                                f"no condition of study '{calibration_id}' is of class '{cls}'")
+            raise ProtocolError(file, where, "profile class not calibrated",
+                                f"no condition of study '{calibration_id}' is of class "
+                                f"'{cls}'{note}")
     schema = loader.load_schema("controllers")
     selector_schema = {"$defs": schema["$defs"], "$ref": "#/$defs/selector"}
     for index in selector_arms:
@@ -234,38 +256,74 @@ def check_selector_study(protocol, study_id: str) -> None:
 
 
 def check_boundary(protocol, study_id: str) -> None:
-    """A boundary scan: its arms exist and differ, its endpoint is a binary success endpoint
-    of the run table, its rule is valid and a stage-1 rule, and its conditions are distinct
-    grid points (designed angle, entry speed) with a ramp angle."""
+    """A boundary study: its arms exist and differ, its rule is valid, and its conditions
+    and endpoint fit the rule: a grid scan (``largest_success_gap``) counts a binary
+    success endpoint at distinct grid points (designed angle, entry speed) with a ramp
+    angle; a speed ladder (``most_negative_effect``) takes a continuous contrast endpoint
+    at distinct entry speeds on one ramp."""
     rel = f"studies/{study_id}.yaml"
     file = protocol.path(rel)
     study = protocol.documents[rel]
     block = study["boundary"]
     _check_arm_pair(block, ("baseline_arm", "treatment_arm"), {a["id"] for a in study["arms"]},
                     study_id, file, "boundary", "baseline and treatment arms must differ")
-    if block["endpoint"] not in boundary.ENDPOINTS:
-        raise ProtocolError(file, "boundary.endpoint",
-                            "must be a binary success endpoint of the run table",
-                            f"'{block['endpoint']}' is not one of "
-                            f"{', '.join(boundary.ENDPOINTS)}")
     rule = boundary.SelectionRule.from_protocol(block["selection"], file, "boundary.selection")
-    if rule.kind not in boundary.STAGE1_RULES:
-        raise ProtocolError(file, "boundary.selection.kind", "not a grid-scan rule",
-                            f"'{rule.kind}' selects from per-speed effects of a ladder; a "
-                            f"boundary scan takes {', '.join(boundary.STAGE1_RULES)}")
-    seen: dict[tuple, str] = {}
-    for index, (condition, point) in enumerate(boundary.design_points(protocol,
-                                                                      study_id).items()):
-        if point[0] is None:
+    points = boundary.design_points(protocol, study_id)
+    if rule.kind == boundary.GRID_RULE:
+        if block["endpoint"] not in boundary.ENDPOINTS:
+            raise ProtocolError(file, "boundary.endpoint",
+                                "a grid scan counts a binary success endpoint",
+                                f"'{block['endpoint']}' is not one of "
+                                f"{', '.join(boundary.ENDPOINTS)}")
+        keys = dict(points)
+        what = "grid point"
+    else:
+        _check_ladder_endpoint(block["endpoint"], file)
+        if len({(c["terrain"], repr(c.get("terrain_overrides"))) for c in study["conditions"]}) > 1:
+            raise ProtocolError(file, "conditions", "a speed ladder runs on one ramp",
+                                "every condition needs the same terrain and overrides")
+        keys = {c: p[1] for c, p in points.items()}
+        what = "ladder speed"
+    seen: dict = {}
+    for index, (condition, key) in enumerate(keys.items()):
+        if rule.kind == boundary.GRID_RULE and key[0] is None:
             raise ProtocolError(file, f"conditions[{index}].terrain",
                                 "a boundary grid point needs a ramp angle",
                                 f"terrain '{study['conditions'][index]['terrain']}' has "
                                 "angle_deg null")
-        if point in seen:
-            raise ProtocolError(file, f"conditions[{index}]", "duplicate grid point",
-                                f"(angle {point[0]:g} deg, speed {point[1]:g} m/s) is also "
-                                f"the point of condition '{seen[point]}'")
-        seen[point] = condition
+        if key in seen:
+            raise ProtocolError(file, f"conditions[{index}]", f"duplicate {what}",
+                                f"{key} is also the {what} of condition '{seen[key]}'")
+        seen[key] = condition
+
+
+def _property_enum(node, name: str) -> list:
+    """The ``enum`` of the first property ``name`` found in a JSON Schema (depth first)."""
+    if isinstance(node, dict):
+        prop = node.get("properties", {}).get(name)
+        if isinstance(prop, dict) and "enum" in prop:
+            return prop["enum"]
+        children = node.values()
+    elif isinstance(node, list):
+        children = node
+    else:
+        return []
+    for child in children:
+        found = _property_enum(child, name)
+        if found:
+            return found
+    return []
+
+
+def _check_ladder_endpoint(endpoint: str, file: str) -> None:
+    """A ladder's endpoint is a contrast endpoint (claims schema) that is not binary."""
+    from pipeline import protocol as loader
+
+    known = _property_enum(loader.load_schema("claims"), "endpoint")
+    if endpoint not in known or endpoint in (*boundary.ENDPOINTS, "tumble"):
+        raise ProtocolError(file, "boundary.endpoint",
+                            "a speed ladder takes a continuous contrast endpoint",
+                            f"'{endpoint}' is binary or not a contrast endpoint")
 
 
 def check_family(protocol, family_id: str, seen_contrasts: dict[str, str]) -> None:
@@ -278,7 +336,7 @@ def check_family(protocol, family_id: str, seen_contrasts: dict[str, str]) -> No
         raise ProtocolError(file, "study", "unknown study",
                             f"'{family['study']}' is not a study of profile "
                             f"'{protocol.profile}'")
-    study = protocol.studies[family["study"]]
+    study = protocol.declared_studies[family["study"]]
     conditions = {c["id"] for c in study["conditions"]}
     arms = {a["id"] for a in study["arms"]}
     for index, contrast in enumerate(family["contrasts"]):
@@ -315,16 +373,20 @@ def check_replays(protocol) -> None:
     seen: dict[tuple, int] = {}
     for index, replay in enumerate(protocol.profile_doc.get("replays", [])):
         where = f"replays[{index}]"
-        if replay["study"] not in protocol.studies:
+        if replay["study"] not in protocol.declared_studies:
             raise ProtocolError(file, f"{where}.study", "unknown study",
                                 f"'{replay['study']}' is not a study of profile "
                                 f"'{protocol.profile}'")
-        study = protocol.studies[replay["study"]]
+        study = protocol.declared_studies[replay["study"]]
         conditions = [c["id"] for c in study["conditions"]]
         if replay["condition"] not in conditions:
             raise ProtocolError(file, f"{where}.condition", "unknown condition",
                                 f"'{replay['condition']}' is not a condition of study "
                                 f"'{replay['study']}' (conditions: {', '.join(conditions)})")
+        if (replay["study"], replay["condition"]) in protocol.located:
+            raise ProtocolError(file, f"{where}.condition", "a replay needs a fixed condition",
+                                f"'{replay['condition']}' is located from stage 1; replay a "
+                                "declared condition")
         arms = [a["id"] for a in study["arms"]]
         for k, arm in enumerate(replay["arms"]):
             if arm not in arms:
@@ -363,3 +425,11 @@ def check(protocol) -> None:
     for family_id in protocol.profile_doc["claims"]:
         check_family(protocol, family_id, seen)
     check_replays(protocol)
+    check_located(protocol)
+
+
+def check_located(protocol) -> None:
+    """Resolve every located condition from the stage-2 lock now (``located.resolve``
+    refuses an entry locked under another protocol hash or naming an unknown condition),
+    so that a stale lock stops the load, not a later job."""
+    located.resolve(protocol, protocol.stage2_selections)

@@ -10,7 +10,7 @@ from typing import Any
 import pandas as pd
 import pyarrow.parquet as pq
 
-from pipeline import layout, provenance
+from pipeline import layout, located, provenance
 from pipeline.errors import ProtocolError
 
 SORT_KEYS = ["condition", "session", "pair", "order"]
@@ -99,4 +99,32 @@ def effects_table(protocol, study_id: str, runs: pd.DataFrame) -> pd.DataFrame:
         return pd.DataFrame(columns=list(EMPTY_EFFECTS_COLUMNS))
     boot = protocol.analysis["bootstrap"]
     return contrast_table(runs, specs, alpha=protocol.analysis["alpha"],
-                          n_resamples=boot["n_resamples"], seed=boot["seed"])
+                          n_resamples=boot["n_resamples"], seed=boot["seed"],
+                          not_run=not_run_contrasts(protocol, study_id, specs))
+
+
+def not_run_contrasts(protocol, study_id: str, specs: list[dict]) -> dict[str, str]:
+    """Contrast id -> reason, for the contrasts at a located condition whose stage 1 chose
+    no point (``pipeline.located``). A pending located condition is refused: its stage 1
+    must be locked before the study is analysed."""
+    states = located.of_study(protocol.located, study_id)
+    out = {}
+    for spec in specs:
+        state = states.get(spec["condition"])
+        if state is None or state.status == located.RESOLVED:
+            continue
+        if state.status == located.PENDING:
+            raise ProtocolError(protocol.path(f"studies/{study_id}.yaml"),
+                                f"conditions.{spec['condition']}", "located condition pending",
+                                f"{state.reason}; run the boundary step of '{state.source}' "
+                                "first")
+        out[spec["id"]] = f"located from '{state.source}': {state.reason}"
+    return out
+
+
+def located_provenance(protocol, study_id: str) -> dict[str, Any]:
+    """The ``located`` provenance entry of a study with located conditions (empty dict
+    otherwise): per located condition, its source, status, reason, the chosen stage-1
+    condition and the stage-1 records hash the stage-2 lock holds."""
+    states = located.of_study(protocol.located, study_id)
+    return {"located": {c: s.as_record() for c, s in sorted(states.items())}} if states else {}

@@ -13,7 +13,8 @@ claims:
     section: Sec. V-A, Fig. 5(a)
     claim: DART-S satisfies the post-touchdown criterion more often than DART at 40 deg / 13 m/s
     paper: 24/24 vs 0/24; session-equal effect +1.00, cluster CI [+1.00, +1.00]; Holm p = 0.0234
-    contrasts: [bd_ok_dart_s_vs_dart_a40_v13]
+    contrasts: [bd_ok_dart_s_vs_dart_a40_v13, b4_ok_dart_s_vs_dart_a40_v13]
+    located_contrasts: [bd_ok_dart_s_vs_dart_located, b4_ok_dart_s_vs_dart_located]
     expected_sign: 1
   - id: boundary_35_15_16
     section: Sec. V-A, Fig. 5(a)
@@ -80,6 +81,7 @@ claims:
     claim: the 0.35 s timing action beats the static preset at 11.5 m/s (post-touchdown)
     paper: 23/24 vs 0/24; cluster CI [+0.833, +1.000]; Holm p = 0.0156
     contrasts: [tm_ok_t035_vs_static]
+    located_contrasts: [tm_ok_t035_vs_static_located]
     expected_sign: 1
   - id: stroke_scaling
     section: Sec. V-C, Table I

@@ -12,6 +12,7 @@ from pathlib import Path
 import pandas as pd
 
 from pipeline import boundary, design, freeze, layout, provenance
+from pipeline import located as located_mod
 from pipeline.report import ablation as ablation_mod
 from pipeline.report import claims, contrasts, figures, html, inputs, integrity, latex, markdown
 from pipeline.report import static as static_mod
@@ -83,34 +84,61 @@ def figure_blocks(data: figures.FigureInputs, directory: Path) -> list[Block]:
     return blocks
 
 
-def boundary_blocks(scans: dict[str, pd.DataFrame], table) -> list[Block]:
-    """The boundary-location section: per scan study the rule, its outcome and the table."""
+def _outcome(selection: dict) -> str:
+    """The outcome sentence of one stage-1 selection record."""
+    if selection["chosen"] is None:
+        reason = selection["reason"].removeprefix(boundary.NO_BOUNDARY).lstrip(": ")
+        lead = (boundary.NO_BOUNDARY if selection["reason"].startswith(boundary.NO_BOUNDARY)
+                else selection["reason"])
+        return f"**{lead}**" + (f": {reason}" if reason and reason != lead else "")
+    c = selection["chosen"]
+    where = ", ".join(f"{label} {c[key]:g}{unit}" for key, label, unit in (
+        ("angle_deg", "angle", " deg"), ("speed_mps", "speed", " m/s"), ("gap", "gap", ""),
+        ("effect", "effect", "")) if c.get(key) is not None)
+    return f"chosen: condition `{c['condition']}` ({where}); {selection['reason']}"
+
+
+def stage2_rows(protocol) -> pd.DataFrame:
+    """One row per located condition: its study, source, status and what it runs at."""
+    rows = []
+    for (study_id, condition), state in protocol.located.items():
+        runs_at = ""
+        if state.status == located_mod.RESOLVED:
+            c = next(c for c in protocol.studies[study_id]["conditions"]
+                     if c["id"] == condition)
+            runs_at = f"{c['terrain']} at {c['entry_speed_mps']:g} m/s"
+        rows.append({"study": study_id, "condition": condition, "located_from": state.source,
+                     "status": state.status, "stage1_condition": state.stage1_condition or "",
+                     "runs_at": runs_at, "reason": state.reason})
+    return pd.DataFrame(rows)
+
+
+def boundary_blocks(protocol, scans: dict[str, pd.DataFrame], table) -> list[Block]:
+    """The boundary-location section: per stage-1 study the rule, its outcome and the table;
+    then the stage-2 (located) conditions and what became of them."""
     if not scans:
         return []
     blocks: list[Block] = [
-        Heading(2, "Boundary location (stage 1)"),
-        Text("Each boundary-scan study counts k/n of the baseline arm (A) and treatment arm "
-             "(B) at every grid point (designed ramp angle, entry speed) of its endpoint, and "
-             "the selection rule preregistered in its study file picks the stage-2 "
-             "condition; the pick is fixed in protocol/stage2.lock with the hash of the "
-             "stage-1 records. Stage 2 (the confirmatory study at that condition) is not yet "
-             "part of the pipeline.")]
+        Heading(2, "Boundary location (stages 1 and 2)"),
+        Text("Stage 1: each grid-scan study counts k/n of the baseline arm (A) and treatment "
+             "arm (B) at every grid point (designed ramp angle, entry speed); each ladder "
+             "study estimates the session-equal effect B - A per speed. The selection rule "
+             "preregistered in the study file picks the stage-2 condition; the pick is fixed "
+             "in protocol/stage2.lock with the hash of the stage-1 records. Stage 2: a "
+             "located condition of a later study runs at the picked condition, in the same "
+             "claim family as the paper's condition (Holm covers both); with no pick its "
+             "contrasts are listed as not run and count with p = 1.")]
     for study_id, frame in scans.items():
         selection = frame.attrs["selection"]
         rule = ", ".join(f"{k} = {v}" for k, v in selection["rule"].items())
-        if selection["chosen"] is None:
-            reason = selection["reason"].removeprefix(boundary.NO_BOUNDARY).lstrip(": ")
-            outcome = f"**{boundary.NO_BOUNDARY}**" + (f": {reason}" if reason else "")
-        else:
-            c = selection["chosen"]
-            outcome = (f"chosen: condition `{c['condition']}` (angle {c['angle_deg']:g} deg, "
-                       f"speed {c['speed_mps']:g} m/s, gap {c['gap']:.4g}); "
-                       f"{selection['reason']}")
         arm_a, arm_b = frame.attrs["arms"]
         blocks += [Text(f"Study `{study_id}`: A = `{arm_a}`, B = `{arm_b}`, endpoint "
-                        f"`{frame.attrs['endpoint']}`; rule {rule}. {outcome}."),
+                        f"`{frame.attrs['endpoint']}`; rule {rule}. {_outcome(selection)}."),
                    table(frame, f"boundary_{study_id}",
-                         f"Boundary scan of {study_id}: k/n per arm at every grid point")]
+                         f"Stage 1 of {study_id}: every candidate condition")]
+    located = stage2_rows(protocol)
+    if len(located):
+        blocks.append(table(located, "stage2", "Stage 2: the located conditions"))
     return blocks
 
 
@@ -182,7 +210,7 @@ def document(protocol, out: Path) -> list[Block]:
                          f"Settled ride height and pitch per arm versus neutral, {study_id}")]
     blocks += ablation_mod.section(protocol, studies, table)
     scans = inputs.load_boundary(protocol)
-    blocks += boundary_blocks(scans, table)
+    blocks += boundary_blocks(protocol, scans, table)
     data = figures.FigureInputs(protocol, studies, effects, inputs.condition_table(protocol),
                                 scans)
     blocks += figure_blocks(data, figures_dir)

@@ -10,6 +10,12 @@ effects rows of the claim's contrasts that this profile ran:
   claim gives ``expected_sign``, an effect of that sign; else "not reproduced";
 - all descriptive: "descriptive only".
 
+A claim with ``located_contrasts`` (stage 2 of boundary location, docs/pipeline.md §6b) is
+judged at the paper's condition (``contrasts``) and at the located one separately:
+"reproduced at the paper's condition", "... at the located condition", "... at the paper's
+and the located condition", else the verdict of the paper's condition ("not reproduced",
+...). A located contrast whose stage 1 found no point is present but did not run.
+
 A claim with a ``summary`` (static authority, hard-limit audit) is "descriptive only" when
 the profile has the runs it summarises, else "not run in this profile".
 """
@@ -26,7 +32,12 @@ from pipeline.report.document import cell
 PAPER_FILE = "paper.yaml"
 REPRODUCED, NOT_REPRODUCED = "reproduced", "not reproduced"
 DESCRIPTIVE, NOT_RUN = "descriptive only", "not run in this profile"
-VERDICTS = (REPRODUCED, NOT_REPRODUCED, DESCRIPTIVE, NOT_RUN)
+AT_PAPER = "reproduced at the paper's condition"
+AT_LOCATED = "reproduced at the located condition"
+AT_BOTH = "reproduced at the paper's and the located condition"
+VERDICTS = (REPRODUCED, AT_PAPER, AT_LOCATED, AT_BOTH, NOT_REPRODUCED, DESCRIPTIVE, NOT_RUN)
+NOT_RUN_NOTE = "not run: "
+"""Prefix of the ``note`` of a contrast without data by design (``analysis.contrasts``)."""
 
 
 def paper_claims(protocol) -> list[dict]:
@@ -41,11 +52,12 @@ def check_references(protocol) -> None:
     known = {c["id"] for path in sorted((root / "claims").glob("*.yaml"))
              for c in protocol_loader.parse_file(root, f"claims/{path.name}")["contrasts"]}
     for i, claim in enumerate(paper_claims(protocol)):
-        for j, cid in enumerate(claim["contrasts"]):
-            if cid not in known:
-                raise ProtocolError(protocol.path(PAPER_FILE), f"claims[{i}].contrasts[{j}]",
-                                    "unknown contrast",
-                                    f"'{cid}' is in no file under {root / 'claims'}")
+        for key in ("contrasts", "located_contrasts"):
+            for j, cid in enumerate(claim.get(key, [])):
+                if cid not in known:
+                    raise ProtocolError(protocol.path(PAPER_FILE), f"claims[{i}].{key}[{j}]",
+                                        "unknown contrast",
+                                        f"'{cid}' is in no file under {root / 'claims'}")
 
 
 def _passes(row: dict, expected_sign: int | None) -> bool:
@@ -55,8 +67,32 @@ def _passes(row: dict, expected_sign: int | None) -> bool:
     return expected_sign is None or math.copysign(1.0, row["effect"]) == expected_sign
 
 
+def _ran(rows: pd.DataFrame) -> pd.DataFrame:
+    """The rows of contrasts that ran (not those without data by design)."""
+    if rows.empty or "note" not in rows.columns:
+        return rows
+    return rows[~rows["note"].fillna("").astype(str).str.startswith(NOT_RUN_NOTE)]
+
+
+def located_verdict(paper_rows: pd.DataFrame, located_rows: pd.DataFrame,
+                    expected_sign: int | None = None) -> str:
+    """The verdict of a claim tested at the paper's and at a located condition."""
+    at_paper = verdict(paper_rows, expected_sign) == REPRODUCED
+    at_located = verdict(located_rows, expected_sign) == REPRODUCED
+    if at_paper and at_located:
+        return AT_BOTH
+    if at_paper:
+        return AT_PAPER
+    if at_located:
+        return AT_LOCATED
+    if verdict(located_rows, expected_sign) == NOT_REPRODUCED:
+        return NOT_REPRODUCED
+    return verdict(paper_rows, expected_sign)
+
+
 def verdict(rows: pd.DataFrame, expected_sign: int | None = None) -> str:
     """The verdict of a contrast claim from the effects rows of its contrasts that ran."""
+    rows = _ran(rows)
     if rows.empty:
         return NOT_RUN
     confirmatory = rows[rows["status"] == "confirmatory"].to_dict("records")
@@ -77,6 +113,8 @@ def _scaled(endpoint: str) -> tuple[float, str]:
 
 def describe_row(r: dict) -> str:
     """Our numbers of one effects row: k/n per arm, effect [cluster CI], Holm p, result."""
+    if str(r.get("note") or "").startswith(NOT_RUN_NOTE):
+        return f"{r['id']} ({r['status']}): {r['note']}"
     factor, unit = _scaled(r["endpoint"])
     counts = (f"{int(r['k_a'])}/{int(r['n_a'])} vs {int(r['k_b'])}/{int(r['n_b'])}; "
               if r["binary"] and not pd.isna(r["n_a"]) else "")
@@ -115,6 +153,11 @@ def hard_limit_ours(summary: dict, runs: dict[str, pd.DataFrame]) -> str | None:
             f"200 rad/s ({', '.join(summary['airborne'])} airborne law)")
 
 
+def _rows_of(effects: pd.DataFrame, ids: list[str]) -> pd.DataFrame:
+    """The effects rows of the listed contrasts present in this profile."""
+    return effects[effects["id"].isin(ids)] if not effects.empty else effects
+
+
 def claims_table(protocol, effects: pd.DataFrame, runs: dict[str, pd.DataFrame],
                  static: dict[str, pd.DataFrame]) -> pd.DataFrame:
     """One row per paper claim: section, claim, paper, contrasts, ours, verdict."""
@@ -126,12 +169,16 @@ def claims_table(protocol, effects: pd.DataFrame, runs: dict[str, pd.DataFrame],
                     else hard_limit_ours(summary, runs))
             result = DESCRIPTIVE if ours else NOT_RUN
         else:
-            ran = effects[effects["id"].isin(claim["contrasts"])] if not effects.empty \
-                else effects
-            result = verdict(ran, claim.get("expected_sign"))
-            ours = "; ".join(describe_row(r) for r in ran.to_dict("records")) or None
+            paper_rows = _rows_of(effects, claim["contrasts"])
+            located_rows = _rows_of(effects, claim.get("located_contrasts", []))
+            sign = claim.get("expected_sign")
+            result = (located_verdict(paper_rows, located_rows, sign) if len(located_rows)
+                      else verdict(paper_rows, sign))
+            ours = "; ".join(describe_row(r) for frame in (paper_rows, located_rows)
+                             for r in frame.to_dict("records")) or None
+        listed = [*claim["contrasts"], *claim.get("located_contrasts", [])]
         rows.append({"claim": claim["id"], "section": claim["section"],
                      "statement": claim["claim"], "paper": claim["paper"],
-                     "contrasts": ", ".join(claim["contrasts"]) or "none",
+                     "contrasts": ", ".join(listed) or "none",
                      "ours": ours or "", "verdict": result})
     return pd.DataFrame(rows)

@@ -49,5 +49,6 @@ def contrast_rows(effects: pd.DataFrame) -> pd.DataFrame:
             "p raw": r["p_raw"], "p Holm": r["p_holm"], "LOSO": flag(r["loso"]),
             **{g.removeprefix("gate_"): flag(r.get(g)) for g in GATES},
             "gates": flag(r["gates_pass"]), "claim": flag(r["claim_passes"]),
+            "note": r.get("note") or "",
         })
     return pd.DataFrame(rows)

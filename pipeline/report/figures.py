@@ -171,8 +171,9 @@ def draw_strokes(runs: list[dict], data: FigureInputs, path: Path) -> None:
 
 
 def prepare_boundary(data: FigureInputs):
-    """The scan tables of the profile's boundary studies (None if it has none)."""
-    return dict(data.boundary) or None
+    """The grid-scan tables of the profile's boundary studies (None if it has none; a
+    speed-ladder stage 1 is drawn by the speed-ladder figure)."""
+    return {s: t for s, t in data.boundary.items() if "rate_a" in t.columns} or None
 
 
 def draw_boundary(scans: dict[str, pd.DataFrame], data: FigureInputs, path: Path) -> None:

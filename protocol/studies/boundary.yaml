@@ -3,6 +3,8 @@
 # over the three conditions), 35 deg / 15 and 16 m/s (descriptive: the paper's fail their
 # speed-match gates). The paper's -0.6 m/s target offset at 35/16 compensates BeamNG's
 # speed-controller overshoot; our P0 controller meets its target, so the target is 16 m/s.
+# Stage 2 (issue 7 §2): the same contrast at the condition located by the stage-1 scan
+# boundary_scan_stage1 (protocol/stage2.lock), confirmatory, in the same family.
 # 8 x 3 per condition.
 study: boundary
 description: >
@@ -18,6 +20,7 @@ conditions:
   - {id: a40_v13, terrain: tabletop_40, entry_speed_mps: 13.0}
   - {id: a35_v15, terrain: tabletop_35, entry_speed_mps: 15.0}
   - {id: a35_v16, terrain: tabletop_35, entry_speed_mps: 16.0}
+  - {id: located, located_from: boundary_scan_stage1}
 arms:
   - {id: dart, controller: dart}
   - {id: dart_s, controller: dart_s}

@@ -15,7 +15,10 @@ pairs_per_session: 3
 timeout_s: 30.0
 physics_dt_s: 0.001
 calibration:
-  profile_classes: {tabletop_30: tabletop, tabletop_35: tabletop, tabletop_40: tabletop}
+  # tabletop_45 is classed (no point of it is calibrated) because boundary_40_13 may run
+  # DART-S at any boundary_scan_stage1 point; outside the support the selector abstains
+  profile_classes: {tabletop_30: tabletop, tabletop_35: tabletop, tabletop_40: tabletop,
+                    tabletop_45: tabletop}
   # eligible iff k_preset - k_dart >= 2 and k_preset / n_preset >= 0.8 (n = 6 pairs per
   # point); our placeholders: the paper states no threshold
   outcome_rule: {min_success_difference: 2, min_preset_rate: 0.8}

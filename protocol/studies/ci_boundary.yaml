@@ -1,7 +1,10 @@
 # CI: a 2 x 2 boundary-location scan (issue 7 §2, stage 1) on the ci jump geometry (1 m
 # rise, 5 m fillet): 20° and 25° faces at 7.5 and 8.5 m/s, DART versus static preset +
 # DART, so the workflow tests build boundary.parquet, apply the preregistered selection
-# rule and write the stage-2 lock.
+# rule and write the stage-2 lock. The thresholds admit every point (the ci jump is too
+# small for DART to fail), so the rule always chooses one (largest gap, then lowest
+# speed and angle) and ci_stage2 runs a located condition; the "no boundary found" branch
+# is the default profile's and the unit tests'.
 study: ci_boundary
 description: boundary scan, 2 angles x 2 speeds, DART vs static preset + DART, 2 x 1 pair
 seed: 9021
@@ -14,7 +17,7 @@ boundary:
   baseline_arm: dart
   treatment_arm: static_dart
   endpoint: post_touchdown_ok
-  selection: {kind: largest_success_gap, max_baseline_rate: 0.25, min_treatment_rate: 0.75}
+  selection: {kind: largest_success_gap, max_baseline_rate: 1.0, min_treatment_rate: 0.0}
 conditions:
   - id: a20_r1_v7_5
     terrain: tabletop_20

@@ -11,6 +11,14 @@ sessions: 10
 pairs_per_session: 3
 timeout_s: 30.0
 physics_dt_s: 0.001
+# Stage 1 of the timing valley (issue 7 §2): the ladder speed where the preset's effect on
+# first-contact (landing) pitch is most negative locates the second condition of
+# timing_11_5 (protocol/stage2.lock); no negative effect is a legitimate outcome.
+boundary:
+  baseline_arm: natural
+  treatment_arm: preset
+  endpoint: first_contact_pitch_rad
+  selection: {kind: most_negative_effect}
 conditions:
   - {id: a35_v10, terrain: tabletop_35, entry_speed_mps: 10.0}
   - {id: a35_v11, terrain: tabletop_35, entry_speed_mps: 11.0}

@@ -1,5 +1,7 @@
 """Boundary-scan studies (issue 7 §2, stage 1): validation messages and grid points."""
 
+from types import SimpleNamespace
+
 import pytest
 
 from pipeline import boundary, protocol
@@ -22,7 +24,7 @@ def _refused(protocol_dir):
     (lambda b: b.update(treatment_arm="dart"), "boundary.treatment_arm",
      "baseline and treatment arms must differ"),
     (lambda b: b.update(endpoint="peak_decel_g"), "boundary.endpoint",
-     "must be a binary success endpoint of the run table"),
+     "a grid scan counts a binary success endpoint"),
     (lambda b: b.pop("endpoint"), "boundary.endpoint", "schema rule 'required'"),
     (lambda b: b.update(baseline="dart"), "boundary.baseline",
      "schema rule 'additionalProperties'"),
@@ -35,7 +37,7 @@ def _refused(protocol_dir):
     (lambda b: b["selection"].update(tie_break="angle"), "boundary.selection.tie_break",
      "not a field of rule largest_success_gap"),
     (lambda b: b.update(selection={"kind": "most_negative_effect"}),
-     "boundary.selection.kind", "not a grid-scan rule"),
+     "boundary.endpoint", "a speed ladder takes a continuous contrast endpoint"),
 ], ids=["unknown-baseline", "unknown-treatment", "same-arm", "continuous-endpoint",
         "missing-endpoint", "misspelt-key", "unknown-rule", "rate-range", "rate-missing",
         "extra-rule-field", "ladder-rule"])
@@ -45,6 +47,22 @@ def test_malformed_boundary_block_names_the_field(protocol_dir, change, field, r
     assert err.file.endswith(f"studies/{STUDY}.yaml")
     assert (err.field, err.rule) == (field, rule)
     assert f"{STUDY}.yaml: field '{field}'" in str(err)
+
+
+@pytest.mark.parametrize(("change", "field", "rule"), [
+    (lambda d: d["conditions"][1].update(terrain="tabletop_25"), "conditions",
+     "a speed ladder runs on one ramp"),
+    (lambda d: d["conditions"][1].update(entry_speed_mps=7.5), "conditions[1]",
+     "duplicate ladder speed"),
+    (lambda d: d["boundary"].update(endpoint="post_touchdown_ok"), "boundary.endpoint",
+     "a speed ladder takes a continuous contrast endpoint"),
+], ids=["two-ramps", "duplicate-speed", "binary-endpoint"])
+def test_malformed_speed_ladder_names_the_field(protocol_dir, change, field, rule):
+    edit_yaml(protocol_dir / "studies" / "ci_ladder.yaml", change)
+    with pytest.raises(ProtocolError) as info:
+        protocol.load("ci", protocol_dir)
+    assert info.value.file.endswith("studies/ci_ladder.yaml")
+    assert (info.value.field, info.value.rule) == (field, rule)
 
 
 def test_duplicate_grid_point_is_refused(protocol_dir):
@@ -67,7 +85,7 @@ def test_grid_point_needs_a_ramp_angle(protocol_dir):
 
 def test_design_points_are_designed_angle_and_entry_speed():
     proto = protocol.load("ci", REPO / "protocol")
-    assert proto.boundary_studies == [STUDY]
+    assert proto.boundary_studies == [STUDY, "ci_ladder"]
     assert boundary.design_points(proto, STUDY) == {
         "a20_r1_v7_5": (20.0, 7.5), "a20_r1_v8_5": (20.0, 8.5),
         "a25_r1_v7_5": (25.0, 7.5), "a25_r1_v8_5": (25.0, 8.5)}
@@ -104,13 +122,15 @@ def test_report_section_and_heat_map(tmp_path, chosen):
     from pipeline.report.document import Table, Text
 
     scans = {"scan": _scan(chosen)}
-    blocks = boundary_blocks(scans, lambda frame, name, caption: Table(frame, caption))
+    no_stage2 = SimpleNamespace(located={})
+    blocks = boundary_blocks(no_stage2, scans,
+                             lambda frame, name, caption: Table(frame, caption))
     text = " ".join(b.text for b in blocks if isinstance(b, Text))
     if chosen:
         assert "chosen: condition `p1` (angle 20 deg, speed 7.5 m/s, gap 1)" in text
     else:
         assert "**no boundary found in the scanned envelope**: no point has" in text
-    assert boundary_blocks({}, None) == []
+    assert boundary_blocks(no_stage2, {}, None) == []
     data = figures.FigureInputs(None, {}, None, None, scans)
     spec = next(f for f in figures.FIGURES if f.name == "boundary_scan")
     spec.draw(spec.prepare(data), data, tmp_path / "b.png")

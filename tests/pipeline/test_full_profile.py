@@ -35,8 +35,9 @@ def test_full_profile_runs_the_paper_n():
         study = proto.studies[study_id]
         assert study["sessions"] * study["pairs_per_session"] == 30
     rows = {r["contrast"]: r for r in design.design_rows(proto)}
-    assert rows["bd_ok_dart_s_vs_dart_a40_v13"]["holm_bound"] == 3 * 2 / 2**8
-    assert rows["tm_ok_t035_vs_static"]["holm_bound"] == 2 * 2 / 2**8
+    # the paper's Holm families (3 and 2 rows) plus the located stage-2 row each
+    assert rows["bd_ok_dart_s_vs_dart_a40_v13"]["holm_bound"] == 4 * 2 / 2**8
+    assert rows["tm_ok_t035_vs_static"]["holm_bound"] == 3 * 2 / 2**8
 
 
 def test_every_paper_contrast_is_defined_in_the_full_profile():

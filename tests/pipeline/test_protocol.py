@@ -60,7 +60,8 @@ def test_unknown_study_in_profile(protocol_dir):
     edit_yaml(protocol_dir / "profiles" / "ci.yaml", lambda d: d["studies"].append("nope"))
     err = _refused(protocol_dir)
     assert err.file.endswith("profiles/ci.yaml")
-    assert (err.field, err.rule) == ("studies[5]", "unknown study")
+    index = len(protocol.load("ci", REPO / "protocol").profile_doc["studies"])
+    assert (err.field, err.rule) == (f"studies[{index}]", "unknown study")
 
 
 def test_unknown_controller(protocol_dir):

@@ -26,17 +26,21 @@ def test_report_files_exist(ci_run):
     assert {"contrasts.tex", "claims.tex", "runs.tex", "exclusions.tex", "design.tex",
             "static_authority_ci_static.tex", "boundary_ci_boundary.tex"} <= tables
     figures = {p.name for p in (ci_run / layout.REPORT_FIGURES).glob("*.png")}
+    # speed_ladder: ci_stage2's contrasts sit at two speeds of one ramp (8 m/s and the
+    # located 7.5 m/s)
     assert figures == {"outcome_rates.png", "stroke_traces.png", "boundary_scan.png",
-                       "replay_ci_selector_a20_r1_v8_s1_p1.png"}
+                       "speed_ladder.png", "replay_ci_selector_a20_r1_v8_s1_p1.png"}
     for name in figures:
         assert (ci_run / layout.REPORT_FIGURES / name).read_bytes()[:4] == b"\x89PNG"
     text = (ci_run / layout.REPORT).read_text()
     assert text.index("## Provenance") < text.index("## Deviations")
-    for skipped in ("speed_ladder", "cross_geometry", "mechanism_ladder"):
+    for skipped in ("cross_geometry", "mechanism_ladder"):
         assert f"Skipped `{skipped}`" in text
-    scan = _section(text, "Boundary location (stage 1)")
+    scan = _section(text, "Boundary location (stages 1 and 2)")
     assert "Study `ci_boundary`" in scan and "| a25_r1_v8_5 | 25 | 8.5 |" in scan
-    assert "no boundary found in the scanned envelope" in scan or "chosen: condition" in scan
+    assert "chosen: condition `a20_r1_v7_5`" in scan and "Study `ci_ladder`" in scan
+    assert "| ci_stage2 | located_gap | ci_boundary | resolved | a20_r1_v7_5 |" in scan
+    assert "stage2.tex" in {p.name for p in (ci_run / layout.REPORT_TABLES).glob("*.tex")}
 
 
 def test_every_contrast_appears_exactly_once(ci_run):

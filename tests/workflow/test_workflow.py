@@ -12,7 +12,7 @@ from pathlib import Path
 import pyarrow.parquet as pq
 import pytest
 
-from pipeline import boundary, calibration, layout, protocol, stage2
+from pipeline import boundary, calibration, layout, located, protocol, stage2
 from pipeline import replays as replays_mod
 from pipeline.provenance import read_provenance, write_table
 from sim.control.latch import selector_columns
@@ -59,7 +59,8 @@ def test_outputs_exist_and_carry_the_frozen_hash(ci_run):
     expected |= {layout.CALIBRATION_TABLE.format(study="ci_calibration", table=t)
                  for t in calibration.TABLES}
     expected |= {layout.STUDY_DECISIONS.format(study="ci_selector")}
-    expected |= {layout.STUDY_BOUNDARY.format(study="ci_boundary")}
+    expected |= {layout.STUDY_BOUNDARY.format(study=s)
+                 for s in _protocol(ci_run).boundary_studies}
     assert {str(p) for p in parquet_files(ci_run)} == expected
     for path in parquet_files(ci_run):
         prov = read_provenance(ci_run / path)
@@ -123,6 +124,64 @@ def test_changed_stage1_record_is_refused_by_the_stage2_lock(ci_run, tmp_path):
     assert "field 'selections.ci/ci_boundary.stage1_sha256'" in done.stderr
     assert "stage-1 result changed after the stage-2 lock" in done.stderr
     assert (workdir / "protocol" / stage2.LOCK_NAME).read_text() == lock_before
+
+
+def test_ladder_stage1_holds_the_per_speed_session_equal_effect(ci_run):
+    path = ci_run / layout.STUDY_BOUNDARY.format(study="ci_ladder")
+    table = pq.read_table(path).to_pandas()
+    assert list(table.columns) == [*boundary.LADDER_COLUMNS, "chosen"]
+    runs = pq.read_table(ci_run / layout.STUDY_RUNS.format(study="ci_ladder")).to_pandas()
+    wide = runs.pivot_table(index=["condition", "session", "pair"], columns="arm",
+                            values="first_contact_pitch_rad")
+    by_session = (wide["preset"] - wide["natural"]).groupby(["condition", "session"]).mean()
+    expected = by_session.groupby("condition").mean()
+    assert dict(zip(table["condition"], table["effect"], strict=True)) == pytest.approx(
+        expected.to_dict())
+    selection = read_provenance(path)["selection"]
+    negative = table[table["effect"] < 0]
+    if negative.empty:
+        assert selection["chosen"] is None and selection["reason"] == boundary.NO_VALLEY
+    else:
+        assert selection["chosen"]["condition"] == negative.sort_values("effect")[
+            "condition"].iloc[0]
+    assert table["chosen"].sum() == (selection["chosen"] is not None)
+
+
+def test_stage2_runs_exactly_the_located_conditions_the_lock_resolved(ci_run):
+    proto = _protocol(ci_run)
+    states = located.of_study(proto.located, "ci_stage2")
+    assert set(states) == {"located_gap", "located_valley"}
+    assert all(s.status != located.PENDING for s in states.values())
+    lock = json.loads((ci_run / "protocol" / stage2.LOCK_NAME).read_text())["selections"]
+    runs = pq.read_table(ci_run / layout.STUDY_RUNS.format(study="ci_stage2")).to_pandas()
+    sessions = {p.name for p in (ci_run / "results" / "sessions" / "study=ci_stage2").iterdir()}
+    resolved = {c for c, s in states.items() if s.status == located.RESOLVED}
+    assert sessions == {f"condition={c}" for c in {"a20_r1_v8", *resolved}}
+    assert set(runs["condition"]) == {"a20_r1_v8", *resolved}
+    for condition, state in states.items():
+        chosen = lock[f"ci/{state.source}"]["chosen"]
+        assert (state.status == located.RESOLVED) == (chosen is not None)
+        if chosen is not None:
+            assert set(runs.loc[runs["condition"] == condition, "entry_speed_target_mps"]) \
+                == {chosen["speed_mps"]}
+    prov = read_provenance(ci_run / layout.STUDY_RUNS.format(study="ci_stage2"))
+    assert prov["located"] == {c: s.as_record() for c, s in states.items()}
+    effects = pq.read_table(ci_run / layout.STUDY_EFFECTS.format(study="ci_stage2")).to_pandas()
+    assert list(effects["id"]) == [c["id"] for c in proto.families["ci_stage2"]["contrasts"]]
+    for row in effects.itertuples():
+        state = states.get(row.condition)
+        not_run = state is not None and state.status == located.NO_POINT
+        assert row.note.startswith("not run: ") == not_run
+        assert (row.n_pairs == 0) == not_run
+
+
+def test_a_stage1_result_without_its_lock_entry_is_refused(ci_run, tmp_path):
+    workdir = make_workdir(tmp_path / "unlocked")
+    shutil.copytree(ci_run / "results", workdir / "results")
+    done = snakemake(workdir, "--dry-run", check=False)
+    assert done.returncode != 0
+    assert "is not locked yet" in done.stderr + done.stdout
+    assert "delete it to redo the selection and lock" in done.stderr + done.stdout
 
 
 def _selector_outputs(workdir):

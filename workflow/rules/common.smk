@@ -6,7 +6,10 @@ import shlex
 import sys
 from pathlib import Path
 
-from pipeline import calibration, layout, replays
+from snakemake.exceptions import WorkflowError
+
+from pipeline import calibration, layout, located, replays
+from pipeline import protocol as protocol_loader
 
 # Jobs run with the Python of the environment running Snakemake (the venv of `make run`),
 # named by its prefix so that `snakemake`, `python -m snakemake` and `.venv/bin/python3`
@@ -40,14 +43,47 @@ def session_log(stage):
     return log_file(stage, "study={study}/condition={condition}/session={session}")
 
 
+def located_sources(study_id):
+    """The boundary studies a study's located conditions are located from (stage 2)."""
+    return sorted({c["located_from"] for c in PROTOCOL.declared_studies[study_id]["conditions"]
+                   if located.is_located(c)})
+
+
+def stage2_protocol(study_id):
+    """The protocol with the study's located conditions resolved: waits for the boundary
+    checkpoint of every source (raising IncompleteCheckpointException until it ran), then
+    reloads the profile so that it reads the stage-2 lock that checkpoint wrote."""
+    sources = located_sources(study_id)
+    for source in sources:
+        checkpoints.boundary_select.get(study=source)
+    if not sources:
+        return PROTOCOL
+    resolved = protocol_loader.load(PROFILE)
+    pending = [s for s in located.of_study(resolved.located, study_id).values()
+               if s.status == located.PENDING]
+    if pending:
+        raise WorkflowError(
+            f"study {study_id}: {pending[0].reason}, but {layout.STUDY_BOUNDARY.format(study=pending[0].source)} "
+            "exists; delete it to redo the selection and lock (or restore the lock)")
+    return resolved
+
+
 def study_inputs(template):
-    """Input function: ``template`` filled for every session of the wildcard's study."""
+    """Input function: ``template`` filled for every session of the wildcard's study (after
+    stage 1, for a study with located conditions)."""
 
     def inputs(wildcards):
-        study = PROTOCOL.studies[wildcards.study]
+        study = stage2_protocol(wildcards.study).studies[wildcards.study]
         return layout.session_paths(template, wildcards.study, study)
 
     return inputs
+
+
+def located_inputs(wildcards):
+    """Input function: the stage-1 boundary table a located condition's session spec
+    waits for (none for a declared condition)."""
+    state = PROTOCOL.located.get((wildcards.study, wildcards.condition))
+    return [] if state is None else [layout.STUDY_BOUNDARY.format(study=state.source)]
 
 
 def session_runtime_min(wildcards):

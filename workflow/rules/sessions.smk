@@ -1,7 +1,9 @@
 """Sessions: one session spec and one fresh `python -m sim` process per session.
 
 The spec of a selector study's session embeds its calibration study's tables, so it
-depends on them (calibrate.smk): a rebuilt table reruns the study from its specs on.
+depends on them (calibrate.smk): a rebuilt table reruns the study from its specs on. The
+spec of a located condition's session depends on the stage-1 boundary table whose lock
+entry places it (boundary.smk).
 """
 
 
@@ -9,6 +11,7 @@ rule session_spec:
     input:
         CHECK,
         calibration=calibration_inputs,
+        stage1=located_inputs,
         code=PIPELINE_CODE,
     output:
         layout.SPEC,

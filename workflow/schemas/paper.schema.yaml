@@ -29,6 +29,13 @@ properties:
           type: array
           uniqueItems: true
           items: {$ref: "#/$defs/id"}
+        located_contrasts:
+          description: >
+            contrast ids that test the claim at a located condition (stage 2 of boundary
+            location, docs/pipeline.md section 6b) rather than at the paper's own condition
+          type: array
+          uniqueItems: true
+          items: {$ref: "#/$defs/id"}
         expected_sign:
           description: the paper's sign of arm_a - arm_b of the listed contrasts
           enum: [-1, 1]

@@ -83,16 +83,27 @@ properties:
     type: array
     minItems: 1
     items:
-      type: object
-      additionalProperties: false
-      required: [id, terrain, entry_speed_mps]
-      properties:
-        id: {$ref: "#/$defs/id"}
-        terrain: {$ref: "#/$defs/id", description: a profile in protocol/terrain.yaml}
-        terrain_overrides:
-          type: object
-          description: fields replaced in the named terrain profile (angle_deg, rise_m, ...)
-        entry_speed_mps: {type: number, minimum: 0, maximum: 25}
+      oneOf:
+        - type: object
+          additionalProperties: false
+          required: [id, terrain, entry_speed_mps]
+          properties:
+            id: {$ref: "#/$defs/id"}
+            terrain: {$ref: "#/$defs/id", description: a profile in protocol/terrain.yaml}
+            terrain_overrides:
+              type: object
+              description: fields replaced in the named terrain profile (angle_deg, rise_m, ...)
+            entry_speed_mps: {type: number, minimum: 0, maximum: 25}
+        - type: object
+          additionalProperties: false
+          required: [id, located_from]
+          description: >
+            a located condition (stage 2, docs/pipeline.md section 6b): it runs at the
+            terrain and entry speed of the stage-1 condition that the named boundary
+            study's preregistered rule chose, as fixed in protocol/stage2.lock
+          properties:
+            id: {$ref: "#/$defs/id"}
+            located_from: {$ref: "#/$defs/id", description: a boundary study of the profile}
   arms:
     type: array
     minItems: 1
