@@ -1,4 +1,5 @@
-"""Inputs of the report: run and effects tables, traces, and the condition table.
+"""Inputs of the report: run, effects, boundary and decisions tables, traces, and the
+condition table.
 
 Every Parquet file is refused unless it carries the frozen protocol hash
 (``pipeline.tables.check_same_protocol``).
@@ -51,6 +52,26 @@ def load_boundary(protocol) -> dict[str, pd.DataFrame]:
         frame.attrs["arms"] = (prov["baseline_arm"], prov["treatment_arm"])
         frame.attrs["endpoint"] = prov["endpoint"]
         out[study_id] = frame
+    return out
+
+
+@dataclass(frozen=True)
+class SelectorDecisions:
+    """decisions.parquet of one selector study, and the provenance of it and of the
+    study's run table by path."""
+
+    frame: pd.DataFrame
+    provenance: dict[str, dict]
+
+
+def load_decisions(protocol) -> dict[str, SelectorDecisions]:
+    """decisions.parquet of every selector study of the profile, in profile order."""
+    out = {}
+    for study_id in protocol.selector_studies:
+        paths = [layout.STUDY_RUNS.format(study=study_id),
+                 layout.STUDY_DECISIONS.format(study=study_id)]
+        prov = {p: tables.check_same_protocol(Path(p), protocol) for p in paths}
+        out[study_id] = SelectorDecisions(pq.read_table(paths[1]).to_pandas(), prov)
     return out
 
 

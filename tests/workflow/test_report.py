@@ -2,9 +2,10 @@
 
 import re
 
+import pyarrow.parquet as pq
 import yaml
 
-from pipeline import layout, protocol, replays
+from pipeline import calibration, layout, protocol, provenance, replays
 from pipeline.report import claims
 
 from .conftest import snakemake
@@ -37,6 +38,21 @@ def test_report_files_exist(ci_run):
     scan = _section(text, "Boundary location (stage 1)")
     assert "Study `ci_boundary`" in scan and "| a25_r1_v8_5 | 25 | 8.5 |" in scan
     assert "no boundary found in the scanned envelope" in scan or "chosen: condition" in scan
+
+
+def test_selector_decisions_section_for_ci_selector(ci_run):
+    section = _section((ci_run / layout.REPORT).read_text(), "Selector decisions")
+    tables = {p.name for p in (ci_run / layout.REPORT_TABLES).glob("*.tex")}
+    assert {"selector_ci_selector.tex", "selector_calibration_ci_selector.tex"} <= tables
+    requests = len(pq.read_table(ci_run / layout.STUDY_DECISIONS.format(study="ci_selector")))
+    assert f"Study `ci_selector` ({requests} selector request(s))" in section
+    row = next(line for line in section.splitlines() if line.startswith("| a20_r1_v8 |"))
+    assert row.startswith(f"| a20_r1_v8 | dart_s | joint: {requests} | 2 | {requests} |")
+    assert "Wheel-spin audit" in section and "152.28" in section
+    for table in calibration.TABLES:
+        path = ci_run / layout.CALIBRATION_TABLE.format(study="ci_calibration", table=table)
+        digest = provenance.read_provenance(path)["table_sha256"]
+        assert f"| ci_calibration | {table} | {digest} |" in section
 
 
 def test_every_contrast_appears_exactly_once(ci_run):

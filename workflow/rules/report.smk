@@ -12,6 +12,7 @@ rule report:
         runs=expand(layout.STUDY_RUNS, study=list(PROTOCOL.studies)),
         effects=expand(layout.STUDY_EFFECTS, study=list(PROTOCOL.studies)),
         boundary=expand(layout.STUDY_BOUNDARY, study=PROTOCOL.boundary_studies),
+        decisions=expand(layout.STUDY_DECISIONS, study=PROTOCOL.selector_studies),
         replays=REPLAYS,
         code=ANALYSIS_CODE + PIPELINE_CODE + REPORT_CODE,
     output:
