@@ -76,6 +76,15 @@ def _most_relevant(error: jsonschema.ValidationError) -> jsonschema.ValidationEr
     return error
 
 
+def _error_detail(error: jsonschema.ValidationError) -> str:
+    """Message of a schema error. A ``not`` error ("X should not be valid under ...") is
+    stated by the ``description`` of its schema when it has one."""
+    description = error.schema.get("description") if isinstance(error.schema, dict) else None
+    if error.validator == "not" and description:
+        return f"{description} (got {error.instance!r})"
+    return error.message
+
+
 def validate(document: Any, schema: dict, file: str) -> None:
     """Raise ``ProtocolError`` for the first (by field path) schema violation."""
     validator = jsonschema.Draft202012Validator(schema)
@@ -84,7 +93,7 @@ def validate(document: Any, schema: dict, file: str) -> None:
     if errors:
         best = _most_relevant(max(errors, key=jsonschema.exceptions.relevance))
         raise ProtocolError(file, _error_field(best), f"schema rule '{best.validator}'",
-                            best.message)
+                            _error_detail(best))
 
 
 def parse_file(root: Path, rel: str) -> Any:
@@ -180,7 +189,9 @@ class Protocol:
         return self.documents["terrain.yaml"]
 
     def contrasts(self, study: str) -> list[dict]:
-        """Contrast specs (docs/interfaces.md section 5) of the study's families."""
+        """Contrast specs (docs/interfaces.md section 5) of the study's families: the
+        contrast's fields as written (``arm_a``/``arm_b`` or ``weights``), its family and
+        its gate set resolved from gates.yaml."""
         specs = []
         for family_id, family in self.families.items():
             if family["study"] != study:

@@ -1,6 +1,7 @@
 """Protocol rules a JSON Schema cannot express: references, counts, uniqueness."""
 
 import copy
+import math
 from collections import Counter
 
 from pipeline import boundary, calibration, platform
@@ -11,6 +12,8 @@ MIN_PAIRS = 1
 CALIBRATION_ACTIONS = ("neutral", "static", "timed")
 """Ground actions of calibration arms: the DART arm (neutral) and the forced presets."""
 DART_LAWS = ("dart", "dart_unguarded")
+WEIGHT_SUM_TOL = 1e-12
+"""Largest |sum of the weights| of a weighted contrast (analysis.contrasts uses the same)."""
 
 
 def _unique(items: list[dict], key: str, file: str, where: str) -> None:
@@ -21,17 +24,35 @@ def _unique(items: list[dict], key: str, file: str, where: str) -> None:
                                 f"'{item[key]}' appears {counts[item[key]]} times")
 
 
+def _check_arms(named: dict[str, str], arms: set[str], study_id: str, file: str) -> None:
+    """Every value of ``named`` (field path -> arm id) is an arm of the study."""
+    for where, arm in named.items():
+        if arm not in arms:
+            raise ProtocolError(file, where, "unknown arm",
+                                f"'{arm}' is not an arm of study '{study_id}' "
+                                f"(arms: {', '.join(sorted(arms))})")
+
+
 def _check_arm_pair(block: dict, keys: tuple[str, str], arms: set[str], study_id: str,
                     file: str, where: str, differ_rule: str) -> None:
     """``block[keys[0]]`` and ``block[keys[1]]`` name two different arms of the study."""
-    for key in keys:
-        if block[key] not in arms:
-            raise ProtocolError(file, f"{where}.{key}", "unknown arm",
-                                f"'{block[key]}' is not an arm of study '{study_id}' "
-                                f"(arms: {', '.join(sorted(arms))})")
+    _check_arms({f"{where}.{key}": block[key] for key in keys}, arms, study_id, file)
     if block[keys[0]] == block[keys[1]]:
         raise ProtocolError(file, f"{where}.{keys[1]}", differ_rule,
                             f"both are '{block[keys[0]]}'")
+
+
+def _check_weights(weights: dict, arms: set[str], study_id: str, file: str,
+                   where: str) -> None:
+    """A weighted contrast: its arms are arms of the study and its weights sum to zero
+    (math.fsum within WEIGHT_SUM_TOL, as ``analysis.contrasts.ContrastSpec``). The schema
+    gives at least two arms with nonzero weights."""
+    _check_arms({f"{where}.weights.{arm}": arm for arm in weights}, arms, study_id, file)
+    total = math.fsum(weights.values())
+    if abs(total) > WEIGHT_SUM_TOL:
+        raise ProtocolError(file, f"{where}.weights", "weights must sum to zero",
+                            f"sum is {total:g} over "
+                            + ", ".join(f"{arm}: {w:g}" for arm, w in weights.items()))
 
 
 def _file_named(protocol, rel: str, key: str) -> None:
@@ -269,7 +290,8 @@ def check_boundary(protocol, study_id: str) -> None:
 
 
 def check_family(protocol, family_id: str, seen_contrasts: dict[str, str]) -> None:
-    """References of one claim family: its study, conditions, arms and gate sets."""
+    """References of one claim family: its study, conditions, arms (two different arms, or
+    weights on arms of the study summing to zero) and gate sets."""
     rel = f"claims/{family_id}.yaml"
     file = protocol.path(rel)
     family = protocol.documents[rel]
@@ -291,8 +313,11 @@ def check_family(protocol, family_id: str, seen_contrasts: dict[str, str]) -> No
             raise ProtocolError(file, f"{where}.condition", "unknown condition",
                                 f"'{contrast['condition']}' is not a condition of study "
                                 f"'{family['study']}'")
-        _check_arm_pair(contrast, ("arm_a", "arm_b"), arms, family["study"], file, where,
-                        "arms of a contrast must differ")
+        if "weights" in contrast:
+            _check_weights(contrast["weights"], arms, family["study"], file, where)
+        else:
+            _check_arm_pair(contrast, ("arm_a", "arm_b"), arms, family["study"], file,
+                            where, "arms of a contrast must differ")
         if contrast["gates"] not in protocol.gate_sets:
             raise ProtocolError(file, f"{where}.gates", "unknown gate set",
                                 f"'{contrast['gates']}' is not in {protocol.path('gates.yaml')}")

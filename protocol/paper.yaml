@@ -6,7 +6,8 @@
 #       expected_sign, an effect of that sign), else "not reproduced";
 #   present but all descriptive, or a summary of a study in the profile: "descriptive only";
 #   nothing present in the profile: "not run in this profile".
-# expected_sign is the paper's sign of arm_a - arm_b of the listed contrasts.
+# expected_sign is the paper's sign of the effect of the listed contrasts (arm_a - arm_b,
+# or the weighted sum of a weights contrast).
 # Frozen with the rest of the protocol (a shared file): the mapping is preregistered.
 claims:
   - id: boundary_40_13
@@ -125,7 +126,8 @@ claims:
     section: Sec. V-D, Fig. 5(b)
     claim: a positive preset x airborne interaction in the 35 deg / 16 m/s factorial
     paper: 0/24 neutral and DART, 14/24 preset-only, 24/24 outcome/budget/joint; interaction +0.417, CI [+0.125, +0.708], p = 0.0625 (not significant)
-    contrasts: []
+    contrasts: [fx_ok_interaction]
+    expected_sign: 1
   - id: kicker_reversal
     section: Sec. V-D, Fig. 6(a)
     claim: adverse takeoff pitch-rate shifts of the preset near v* on the 20 deg R = 35 m kicker

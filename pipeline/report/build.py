@@ -165,8 +165,11 @@ def document(protocol, out: Path) -> list[Block]:
                      "claims", "Paper claims and verdicts")]
     blocks += [Heading(2, "Contrasts"),
                Text("One row per prespecified contrast (effects Parquet rows). Effects are "
-                    "arm A - arm B in endpoint units; k/n and Wilson 95 % intervals for "
-                    "binary endpoints; cluster CI: two-level cluster bootstrap 95 %; p: "
+                    "the contrast column in endpoint units: arm A - arm B, or the weighted "
+                    "sum of the arms' outcomes in a pair; k/n per arm for binary "
+                    "endpoints, Wilson 95 % intervals and means for arms A and B of a "
+                    "two-arm contrast (A - B in the contrast column); cluster CI: "
+                    "two-level cluster bootstrap 95 %; p: "
                     "exact sign-flip, Holm within the family; gates: pass, fail, or n/a "
                     "(not applied by the contrast's gate set)."),
                table(contrasts.contrast_rows(effects), "contrasts", "Prespecified contrasts")]

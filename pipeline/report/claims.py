@@ -21,6 +21,7 @@ import pandas as pd
 
 from pipeline import protocol as protocol_loader
 from pipeline.errors import ProtocolError
+from pipeline.report.contrasts import arm_counts, formula
 from pipeline.report.document import cell
 
 PAPER_FILE = "paper.yaml"
@@ -76,16 +77,17 @@ def _scaled(endpoint: str) -> tuple[float, str]:
 
 
 def describe_row(r: dict) -> str:
-    """Our numbers of one effects row: k/n per arm, effect [cluster CI], Holm p, result."""
+    """Our numbers of one effects row: the contrast, k/n per arm, effect [cluster CI],
+    Holm p, result."""
     factor, unit = _scaled(r["endpoint"])
-    counts = (f"{int(r['k_a'])}/{int(r['n_a'])} vs {int(r['k_b'])}/{int(r['n_b'])}; "
-              if r["binary"] and not pd.isna(r["n_a"]) else "")
+    counts = arm_counts(r)
+    counts = f"{counts}; " if counts else ""
     effect = (f"effect {r['effect'] * factor:+.3g}{unit} [{r['ci_low'] * factor:+.3g}, "
               f"{r['ci_high'] * factor:+.3g}]" if not pd.isna(r["effect"]) else "no effect")
     result = ("" if r["status"] != "confirmatory" else
               "; claim passes" if _passes(r, None) else "; claim fails")
-    return (f"{r['id']} ({r['status']}): {counts}{effect}, Holm p = {cell(r['p_holm'])}"
-            f"{result}")
+    return (f"{r['id']} ({r['status']}, {formula(r['arms'], r['weights'])}): {counts}{effect}, "
+            f"Holm p = {cell(r['p_holm'])}{result}")
 
 
 def static_ours(summary: dict, static: dict[str, pd.DataFrame]) -> str | None:

@@ -1,6 +1,7 @@
 """The contrast table: one row per prespecified contrast (SPEC §9; paper Sec. IV-V).
 
-Per row: k/n per arm with Wilson 95 % intervals (binary endpoints), arm means, the
+Per row: the contrast (arm A - arm B, or the weighted sum of a ``weights`` contrast), k/n
+per arm (binary endpoints), for two-arm contrasts Wilson 95 % intervals and arm means, the
 session-equal effect with its two-level cluster-bootstrap interval, raw and Holm p (exact
 sign-flip; Holm within the claim family), LOSO, every gate and ``claim_passes``. Every
 value is a column of an effects Parquet row (``analysis.contrasts.contrast_table``).
@@ -21,31 +22,52 @@ def flag(value) -> str:
     return "pass" if bool(value) else "fail"
 
 
-def fraction(k, n) -> str:
-    """``k/n`` for a binary endpoint, empty otherwise."""
-    return "" if k is pd.NA or n is pd.NA or pd.isna(k) or pd.isna(n) else f"{int(k)}/{int(n)}"
-
-
 def interval(low, high) -> str:
     """``[low, high]`` to 4 significant digits, empty when missing."""
     return "" if pd.isna(low) or pd.isna(high) else f"[{cell(float(low))}, {cell(float(high))}]"
 
 
+def formula(arms, weights) -> str:
+    """A contrast as text, arms in spec order: ``joint - preset - dart + neutral`` for the
+    weights {joint: 1, preset: -1, dart: -1, neutral: 1}, ``dart_s - dart`` for two arms;
+    a weight other than +-1 is written ``0.5*arm``."""
+    text = ""
+    for arm, weight in zip(arms, weights, strict=True):
+        term = arm if abs(weight) == 1 else f"{abs(weight):g}*{arm}"
+        if not text:
+            text = f"-{term}" if weight < 0 else term
+        else:
+            text += f" {'-' if weight < 0 else '+'} {term}"
+    return text
+
+
+def arm_counts(r: dict) -> str:
+    """k/n per arm of a binary effects row (``k_by_arm`` over the ``n_pairs`` pairs of the
+    analysis set), e.g. ``joint 24/24, preset 14/24``; empty for a continuous endpoint or
+    a row without pairs."""
+    if not r["binary"] or not r["n_pairs"]:
+        return ""
+    return ", ".join(f"{arm} {int(k)}/{int(r['n_pairs'])}"
+                     for arm, k in zip(r["arms"], r["k_by_arm"], strict=True))
+
+
 def contrast_rows(effects: pd.DataFrame) -> pd.DataFrame:
-    """The report view of every effects row (profile order), one row per contrast."""
+    """The report view of every effects row (profile order), one row per contrast.
+
+    Wilson and mean columns are those of arm A and arm B of a two-arm contrast (empty for
+    a ``weights`` contrast, whose k/n per arm is in the ``k/n`` column)."""
     rows = []
     for r in effects.to_dict("records"):
         rows.append({
             "study": r["study"], "id": r["id"], "family": r["family"], "status": r["status"],
-            "condition": r["condition"], "arm A": r["arm_a"], "arm B": r["arm_b"],
+            "condition": r["condition"], "contrast": formula(r["arms"], r["weights"]),
             "endpoint": r["endpoint"], "alternative": r["alternative"],
-            "k/n A": fraction(r["k_a"], r["n_a"]),
+            "k/n": arm_counts(r),
             "Wilson A": interval(r["wilson_a_low"], r["wilson_a_high"]),
-            "k/n B": fraction(r["k_b"], r["n_b"]),
             "Wilson B": interval(r["wilson_b_low"], r["wilson_b_high"]),
             "mean A": r["mean_a"], "mean B": r["mean_b"],
             "S": r["n_sessions"], "pairs": r["n_pairs"],
-            "effect (A-B)": r["effect"], "cluster CI": interval(r["ci_low"], r["ci_high"]),
+            "effect": r["effect"], "cluster CI": interval(r["ci_low"], r["ci_high"]),
             "p raw": r["p_raw"], "p Holm": r["p_holm"], "LOSO": flag(r["loso"]),
             **{g.removeprefix("gate_"): flag(r.get(g)) for g in GATES},
             "gates": flag(r["gates_pass"]), "claim": flag(r["claim_passes"]),

@@ -1,7 +1,8 @@
 # 35 deg / 16 m/s factorial (paper Fig. 5(b): neutral and DART 0/24, preset-only 14/24,
 # outcome-only, budget-only and joint DART-S 24/24; interaction +0.417, p = 0.0625): six arms,
-# 8 x 3. The prespecified preset x airborne interaction is a four-arm contrast the format
-# cannot state (docs/pipeline.md section 10); the two-arm rows are descriptive.
+# 8 x 3. The prespecified preset x airborne interaction is the weighted contrast
+# fx_ok_interaction (protocol/claims/factorial_35_16.yaml) over the pairs of the four arms
+# joint, preset, dart and neutral; the two-arm rows are descriptive.
 study: factorial_35_16
 description: >
   35 deg tabletop, 16 m/s: neutral, DART, preset only, DART-S outcome-only, budget-only, joint; 8 sessions x 3 pairs.

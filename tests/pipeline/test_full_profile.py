@@ -44,3 +44,15 @@ def test_every_paper_contrast_is_defined_in_the_full_profile():
     defined = {c["id"] for f in proto.families.values() for c in f["contrasts"]}
     for claim in claims.paper_claims(proto):
         assert set(claim["contrasts"]) <= defined, claim["id"]
+
+
+def test_factorial_interaction_is_the_papers_weighted_contrast():
+    """Paper Sec. V-D, Fig. 5(b): joint - preset - dart + neutral, post-touchdown success,
+    two-sided; descriptive (the paper's confirmatory scope is the 40/13 and timing rows)."""
+    proto = protocol.load("full", REPO / "protocol")
+    spec = next(s for s in proto.contrasts("factorial_35_16") if s["id"] == "fx_ok_interaction")
+    assert spec["weights"] == {"joint": 1, "preset": -1, "dart": -1, "neutral": 1}
+    assert (spec["status"], spec["endpoint"], spec["alternative"]) == (
+        "descriptive", "post_touchdown_ok", "two-sided")
+    claim = next(c for c in claims.paper_claims(proto) if c["id"] == "factorial_35_16")
+    assert claim["contrasts"] == ["fx_ok_interaction"]

@@ -121,6 +121,52 @@ def test_contrast_condition_not_in_study(protocol_dir):
     assert _refused(protocol_dir).field == "contrasts[0].condition"
 
 
+def _weighted(weights, **extra):
+    """Turn ci_static's contrast into a weights contrast (arm_a/arm_b dropped)."""
+    def change(contrast):
+        contrast.pop("arm_a"), contrast.pop("arm_b")
+        contrast.update(weights=weights, **extra)
+    return change
+
+
+@pytest.mark.parametrize(("change", "field", "rule", "detail"), [
+    (lambda c: c.update(weights={"nose_up": 1, "neutral": -1}),
+     "contrasts[0].weights", "schema rule 'not'", "either arm_a and arm_b or weights"),
+    (_weighted({"nose_up": 1, "neutral": -1}, arm_a="nose_up"),
+     "contrasts[0].arm_a", "schema rule 'not'", "either arm_a and arm_b or weights"),
+    (_weighted({"nose_up": 1, "dart": -1}),
+     "contrasts[0].weights.dart", "unknown arm", "'dart' is not an arm of study 'ci_static'"),
+    (_weighted({"nose_up": 1, "neutral": -0.5}),
+     "contrasts[0].weights", "weights must sum to zero", "sum is 0.5"),
+    (_weighted({"nose_up": 1}),
+     "contrasts[0].weights", "schema rule 'minProperties'", "does not have enough properties"),
+    (_weighted({"nose_up": 1, "neutral": 0}),
+     "contrasts[0].weights.neutral", "schema rule 'not'", "nonzero; leave the arm out (got 0)"),
+    (_weighted({"nose_up": True, "neutral": -1}),
+     "contrasts[0].weights.nose_up", "schema rule 'type'", "not of type 'number'"),
+    (lambda c: c.pop("arm_b"),
+     "contrasts[0].arm_b", "schema rule 'required'", "'arm_b' is a required property"),
+], ids=["both", "weights_and_arm_a", "unknown_arm", "sum", "one_arm", "zero", "bool",
+        "arm_b_missing"])
+def test_bad_weights_contrast_names_the_field(protocol_dir, change, field, rule, detail):
+    edit_yaml(protocol_dir / "claims" / "ci_static.yaml",
+              lambda d: change(d["contrasts"][0]))
+    err = _refused(protocol_dir)
+    assert err.file.endswith("claims/ci_static.yaml")
+    assert (err.field, err.rule) == (field, rule)
+    assert detail in err.detail
+
+
+def test_weights_summing_to_zero_within_rounding_are_accepted(protocol_dir):
+    edit_yaml(protocol_dir / "studies" / "ci_static.yaml",
+              lambda d: d["arms"].append({"id": "nose_down", "controller": "static_nose_down"}))
+    weights = {"nose_up": 0.1, "nose_down": 0.2, "neutral": -0.3}   # float sum 5.6e-17
+    edit_yaml(protocol_dir / "claims" / "ci_static.yaml",
+              lambda d: _weighted(weights)(d["contrasts"][0]))
+    (spec,) = protocol.load("ci", protocol_dir).contrasts("ci_static")
+    assert spec["weights"] == weights and "arm_a" not in spec
+
+
 def test_family_study_not_in_profile(protocol_dir):
     edit_yaml(protocol_dir / "claims" / "ci_static.yaml",
               lambda d: d.update(study="first_contact_35_13"))

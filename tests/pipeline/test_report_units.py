@@ -8,7 +8,7 @@ import pytest
 from analysis.contrasts import contrast_table
 from pipeline import protocol
 from pipeline.errors import ProtocolError
-from pipeline.report import claims, figure_data, static
+from pipeline.report import claims, contrasts, figure_data, latex, markdown, static
 
 from .conftest import REPO, edit_yaml
 
@@ -44,6 +44,42 @@ def test_outcome_rates_carry_k_n_and_wilson_bounds_of_the_effects_row():
 def test_outcome_rates_ignore_continuous_endpoints():
     effects = pd.DataFrame([{"study": "s", "id": "x", "binary": False, "arm_a": "a"}])
     assert figure_data.outcome_rates(effects).empty
+
+
+def test_contrast_rows_show_the_weighted_sum_and_k_n_per_arm():
+    """A two-arm and a weights row side by side (pairs in sessions 1, 1, 2, 2): a weights
+    row names its arms and weights and has k/n per arm but no arm A/B columns."""
+    runs = _runs([1, 1, 1, 0], [0, 0, 0, 0])
+    third = runs[runs["arm"] == "a"].assign(arm="c", ok=[True, False, True, True])
+    runs = pd.concat([runs, third], ignore_index=True)
+    base = {"family": "f", "status": "descriptive", "condition": "c", "endpoint": "ok",
+            "alternative": "two-sided", "gates": DESCRIPTIVE_GATES}
+    specs = [{**base, "id": "two", "arm_a": "a", "arm_b": "b"},
+             {**base, "id": "mix", "weights": {"b": -0.5, "a": 1, "c": -0.5}}]
+    effects = contrast_table(runs, specs, n_resamples=50).assign(study="s")
+    view = contrasts.contrast_rows(effects).set_index("id")
+    assert view.loc["two", "contrast"] == "a - b"
+    assert view.loc["two", "k/n"] == "a 3/4, b 0/4"
+    assert view.loc["two", "Wilson A"] == "[0.3006, 0.9544]"
+    # d = a - b/2 - c/2 per pair: 0.5, 1, 0.5, -0.5 -> sessions 0.75, 0 -> effect 0.375
+    assert view.loc["mix", "contrast"] == "-0.5*b + a - 0.5*c"
+    assert view.loc["mix", "k/n"] == "b 0/4, a 3/4, c 3/4"
+    assert view.loc["mix", "effect"] == pytest.approx(0.375)
+    assert view.loc["mix", "Wilson A"] == "" and math.isnan(view.loc["mix", "mean A"])
+    rows = effects.set_index("id")
+    assert claims.describe_row({**rows.loc["two"], "id": "two"}).startswith(
+        "two (descriptive, a - b): a 3/4, b 0/4; effect +0.75 [")
+    assert claims.describe_row({**rows.loc["mix"], "id": "mix"}).startswith(
+        "mix (descriptive, -0.5*b + a - 0.5*c): b 0/4, a 3/4, c 3/4; effect +0.375 [")
+    assert "-0.5*b + a - 0.5*c" in latex.tabular(view.reset_index(), "contrasts", "contrasts")
+    assert "| mix |" in markdown.table(view.reset_index())
+
+
+def test_arm_counts_are_empty_for_a_continuous_endpoint_or_no_pairs():
+    row = {"binary": False, "n_pairs": 4, "arms": ["a", "b"], "k_by_arm": []}
+    assert contrasts.arm_counts(row) == ""
+    assert contrasts.arm_counts({**row, "binary": True, "n_pairs": 0,
+                                 "k_by_arm": [0, 0]}) == ""
 
 
 def _trace(z_end, pitch_end):

@@ -3,13 +3,14 @@
 import math
 
 import pandas as pd
+import pyarrow.parquet as pq
 import pytest
 
 from analysis.endpoints import ENDPOINT_COLUMNS, empty_trace_endpoints
-from pipeline import protocol, provenance, tables
+from pipeline import freeze, protocol, provenance, tables
 from pipeline.errors import ProtocolError
 
-from .conftest import REPO
+from .conftest import REPO, edit_yaml
 
 
 @pytest.fixture(scope="module")
@@ -61,3 +62,63 @@ def test_contrast_specs_resolve_family_and_gates(ci):
     assert spec["family"] == "ci_static"
     assert spec["gates"] == ci.gate_sets["descriptive"]
     assert ci.contrasts("ci_jump")[0]["id"] == "ci_takeoff_pitch_preset_vs_natural"
+
+
+# per session (pairs 1, 2): successes of preset, nose_down, torque, natural
+FOUR_ARM_OK = {1: ([1, 1], [0, 0], [0, 0], [0, 0]), 2: ([1, 0], [0, 0], [0, 0], [0, 0]),
+               3: ([1, 1], [0, 0], [1, 0], [0, 0]), 4: ([1, 1], [1, 1], [0, 0], [1, 0])}
+FOUR_ARMS = ("preset", "nose_down", "torque", "natural")
+
+
+def _four_arm_runs() -> pd.DataFrame:
+    """A run table of ci_jump with four arms: ``first_contact_ok`` from FOUR_ARM_OK."""
+    rows = []
+    for session, per_arm in FOUR_ARM_OK.items():
+        for arm, ok in zip(FOUR_ARMS, per_arm, strict=True):
+            for pair, y in enumerate(ok, start=1):
+                rows.append({"condition": "a20_r1_v8", "session": session, "pair": pair,
+                             "arm": arm, "first_contact_ok": bool(y), "timebase_ok": True,
+                             "complete": True, "window_complete": True,
+                             "wheel_over_221_2": False, "entry_speed_mps": 8.0})
+    return pd.DataFrame(rows)
+
+
+def test_weights_contrast_round_trip_through_the_effects_cli(protocol_dir, tmp_path):
+    """A weights contrast in a claims file (temp copy, frozen there) gives the effects row
+    of a hand computation through ``python -m pipeline effects`` and the report rows."""
+    from pipeline.__main__ import main
+    from pipeline.report import claims, contrasts
+
+    def four_arms(study):
+        study.update(sessions=4, pairs_per_session=2)
+        study["arms"] += [{"id": "nose_down", "controller": "static_nose_down"},
+                          {"id": "torque", "controller": "torque_bias"}]
+
+    edit_yaml(protocol_dir / "studies" / "ci_jump.yaml", four_arms)
+    edit_yaml(protocol_dir / "claims" / "ci_jump.yaml", lambda d: d.update(contrasts=[{
+        "id": "ci_ok_interaction", "status": "descriptive", "condition": "a20_r1_v8",
+        "weights": {"preset": 1, "nose_down": -1, "torque": -1, "natural": 1},
+        "endpoint": "first_contact_ok", "alternative": "two-sided", "gates": "descriptive"}]))
+    freeze.freeze(protocol_dir, profiles=["ci"])
+    proto = protocol.load("ci", protocol_dir)
+    runs, out = tmp_path / "runs.parquet", tmp_path / "effects.parquet"
+    provenance.write_table(_four_arm_runs(), runs, {"protocol_sha256": proto.sha256})
+    assert main(["--protocol-dir", str(protocol_dir), "effects", "--profile", "ci",
+                 "--study", "ci_jump", "--runs", str(runs), "--out", str(out)]) == 0
+    (row,) = pq.read_table(out).to_pandas().assign(study="ci_jump").to_dict("records")
+    # d = preset - nose_down - torque + natural per pair: sessions [1, 1], [1, 0], [0, 1],
+    # [1, 0] -> session effects 1, 0.5, 0.5, 0.5; theta = 0.625; all four positive, so the
+    # two-sided sign-flip p is 2 / 2^4; one contrast in the family: Holm p = raw p
+    assert row["arm_a"] is None and row["arm_b"] is None
+    assert list(row["arms"]) == list(FOUR_ARMS) and list(row["weights"]) == [1, -1, -1, 1]
+    assert list(row["k_by_arm"]) == [7, 2, 1, 1] and row["n_pairs"] == 8
+    assert list(row["session_effects"]) == [1.0, 0.5, 0.5, 0.5]
+    assert row["effect"] == pytest.approx(0.625)
+    assert row["p_raw"] == pytest.approx(0.125) and row["p_holm"] == pytest.approx(0.125)
+    assert row["gate_speed_match"] and row["gates_pass"]
+    view = contrasts.contrast_rows(pd.DataFrame([row])).iloc[0]
+    assert view["contrast"] == "preset - nose_down - torque + natural"
+    assert view["k/n"] == "preset 7/8, nose_down 2/8, torque 1/8, natural 1/8"
+    assert claims.describe_row(row).startswith(
+        "ci_ok_interaction (descriptive, preset - nose_down - torque + natural): "
+        "preset 7/8, nose_down 2/8, torque 1/8, natural 1/8; effect +0.625")

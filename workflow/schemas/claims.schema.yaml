@@ -8,6 +8,9 @@ additionalProperties: false
 required: [family, description, study, contrasts]
 $defs:
   id: {type: string, pattern: "^[a-z][a-z0-9_]*$", maxLength: 64}
+  not_both:
+    not: {}
+    description: a contrast gives either arm_a and arm_b or weights, not both
 properties:
   family: {$ref: "#/$defs/id", description: equals the file name}
   description: {type: string, minLength: 1}
@@ -18,13 +21,31 @@ properties:
     items:
       type: object
       additionalProperties: false
-      required: [id, status, condition, arm_a, arm_b, endpoint, alternative, gates]
+      required: [id, status, condition, endpoint, alternative, gates]
+      description: >
+        The arms are either arm_a and arm_b (effect arm_a - arm_b) or weights (effect
+        sum of w * arm over the arms of one pair), never both; pipeline/semantics.py
+        checks that the arms are arms of the study and that the weights sum to zero.
+      oneOf:
+        - required: [arm_a, arm_b]
+          properties: {weights: {$ref: "#/$defs/not_both"}}
+        - required: [weights]
+          properties: {arm_a: {$ref: "#/$defs/not_both"}, arm_b: {$ref: "#/$defs/not_both"}}
       properties:
         id: {$ref: "#/$defs/id"}
         status: {enum: [confirmatory, descriptive]}
         condition: {$ref: "#/$defs/id"}
         arm_a: {$ref: "#/$defs/id"}
         arm_b: {$ref: "#/$defs/id"}
+        weights:
+          description: arm id -> nonzero coefficient; the pair difference is sum of w * y
+          type: object
+          minProperties: 2
+          propertyNames: {$ref: "#/$defs/id"}
+          additionalProperties:
+            type: number
+            not: {const: 0}
+            description: a weight must be nonzero; leave the arm out
         endpoint:
           description: a run-table column (docs/interfaces.md section 4)
           enum: [liftoff, first_contact_ok, post_touchdown_ok, window_complete, tumble,

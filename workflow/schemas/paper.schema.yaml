@@ -30,7 +30,7 @@ properties:
           uniqueItems: true
           items: {$ref: "#/$defs/id"}
         expected_sign:
-          description: the paper's sign of arm_a - arm_b of the listed contrasts
+          description: the paper's sign of the effect (arm_a - arm_b, or the weighted sum) of the listed contrasts
           enum: [-1, 1]
         summary:
           description: a descriptive quantity the report computes instead of a contrast
