@@ -237,6 +237,7 @@ def test_decisions_have_one_row_per_selector_request(ci_run):
 def test_changed_calibration_table_reruns_only_the_selector_study(ci_run, tmp_path):
     workdir = make_workdir(tmp_path / "recalibrated")
     shutil.copytree(ci_run / "results", workdir / "results")
+    shutil.copy2(ci_run / "protocol" / stage2.LOCK_NAME, workdir / "protocol")
     path = workdir / layout.CALIBRATION_TABLE.format(study="ci_calibration", table="calmap")
     frame = pq.read_table(path).to_pandas()
     frame["d_theta0_rad"] += 0.01

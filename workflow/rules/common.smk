@@ -6,9 +6,10 @@ import shlex
 import sys
 from pathlib import Path
 
-from snakemake.exceptions import WorkflowError
+from snakemake.exceptions import IncompleteCheckpointException, WorkflowError
+from snakemake.io import checkpoint_target
 
-from pipeline import calibration, layout, located, replays
+from pipeline import calibration, layout, located, provenance, replays
 from pipeline import protocol as protocol_loader
 
 # Jobs run with the Python of the environment running Snakemake (the venv of `make run`),
@@ -59,12 +60,16 @@ def stage2_protocol(study_id):
     if not sources:
         return PROTOCOL
     resolved = protocol_loader.load(PROFILE)
-    pending = [s for s in located.of_study(resolved.located, study_id).values()
-               if s.status == located.PENDING]
-    if pending:
-        raise WorkflowError(
-            f"study {study_id}: {pending[0].reason}, but {layout.STUDY_BOUNDARY.format(study=pending[0].source)} "
-            "exists; delete it to redo the selection and lock (or restore the lock)")
+    for state in located.of_study(resolved.located, study_id).values():
+        if state.status != located.PENDING:
+            continue
+        table = layout.STUDY_BOUNDARY.format(study=state.source)
+        if provenance.read_provenance(table).get("protocol_sha256") != resolved.sha256:
+            # a stage-1 table of an earlier freeze: its checkpoint reruns and locks first
+            raise IncompleteCheckpointException(checkpoints.boundary_select.rule,
+                                                checkpoint_target(table))
+        raise WorkflowError(f"study {study_id}: {state.reason}, but {table} exists; "
+                            "delete it to redo the selection and lock (or restore the lock)")
     return resolved
 
 
