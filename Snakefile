@@ -17,6 +17,11 @@ min_version("9.0")
 configfile: "workflow/config.yaml"
 
 
+# `snakemake --report`: the front page of Snakemake's report (the results' captions are
+# workflow/report/*.rst, set in workflow/rules/report.smk and replay.smk)
+report: "workflow/report/workflow.rst"
+
+
 validate(config, "workflow/schemas/config.schema.yaml")
 
 

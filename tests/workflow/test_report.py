@@ -1,18 +1,33 @@
 """The report stage on the ci profile: files, contrasts once each, claims, HTML, --report."""
 
+import json
 import re
+import zipfile
+from pathlib import Path
 
 import pyarrow.parquet as pq
 import yaml
 
 from pipeline import calibration, layout, protocol, provenance, replays
 from pipeline.report import claims
+from pipeline.report.figures import FIGURES
 
 from .conftest import snakemake
 
 
 def _section(text: str, heading: str) -> str:
     return text.split(f"\n## {heading}\n")[1].split("\n## ")[0]
+
+
+def _report_script(page: str, name: str):
+    """The JSON of ``var <name> = ...`` in <script id="<name>"> of Snakemake's report page."""
+    found = re.search(rf'<script id="{name}">\s*var \w+ = (.*?);\s*</script>', page, re.S)
+    return json.loads(found.group(1))
+
+
+def _text(caption_html: str) -> str:
+    """A rendered caption as plain text, whitespace collapsed."""
+    return " ".join(re.sub(r"<[^>]+>", "", caption_html).split())
 
 
 def _contrast_ids(workdir):
@@ -103,6 +118,66 @@ def test_snakemake_report_with_captions(ci_run):
     snakemake(ci_run, "--report", "results/report/snakemake.html")
     page = (ci_run / "results" / "report" / "snakemake.html").read_text()
     assert "outcome_rates" in page and "Wilson" in page
+
+
+def test_snakemake_report_has_replays_figures_and_tables_with_captions(ci_run, tmp_path):
+    target = tmp_path / "snakemake.zip"
+    snakemake(ci_run, "--report", str(target))
+    with zipfile.ZipFile(target) as archive:
+        page = archive.read("snakemake/report.html").decode()
+        members = {name: archive.read(name) for name in archive.namelist()}
+    results, categories = _report_script(page, "results"), _report_script(page, "categories")
+    assert set(categories) == {"Report", "Tables", "Figures", "Replays"}
+    assert all(_text(entry["caption"]) for entry in results.values())   # every one captioned
+
+    # the replay strip: its own category and study subcategory, labels, the PNG, a caption
+    entry = replays.entries(protocol.load("ci", ci_run / "protocol"))[0]
+    path = replays.path_of(entry)
+    assert categories["Replays"] == {"ci_selector": [path]}
+    replay = results[path]
+    assert replay["job_properties"]["rule"] == "replay"
+    assert replay["labels"] == {"condition": "a20_r1_v8", "session": 1, "pair": 1,
+                                "arms": "dart, dart_s"}
+    assert members[f"snakemake/{replay['data_uri']}"] == (ci_run / path).read_bytes()
+    caption = _text(replay["caption"])
+    for part in ("Replay of study ci_selector, condition a20_r1_v8, session 1, pair 1",
+                 "re-simulated from the session spec results/specs/study=ci_selector/",
+                 "verified against the recorded events of the run table "
+                 "results/ci_selector/runs.parquet", "TinyRenderer", "protocol profile ci"):
+        assert part in caption, part
+
+    # report.md and report.html
+    assert set(categories["Report"]["Reviewer report"]) == {layout.REPORT, layout.REPORT_HTML}
+    assert "reviewer-facing report of protocol profile ci" in _text(
+        results[layout.REPORT]["caption"])
+    assert results[layout.REPORT]["labels"] == {"format": "Markdown"}
+
+    # figures: every drawn figure but the replay copies, each naming its paper figure
+    figures = [p for sub in categories["Figures"].values() for p in sub]
+    drawn = {p.stem for p in (ci_run / layout.REPORT_FIGURES).glob("*.png")}
+    assert {Path(p).stem for p in figures} == {n for n in drawn if not n.startswith("replay_")}
+    paper = {spec.name: spec.paper for spec in FIGURES}
+    for figure in figures:
+        name = Path(figure).stem
+        assert results[figure]["labels"] == {"figure": name, "paper": paper[name]}
+        assert f"Figure {name}, the analogue of paper {paper[name]}:" in _text(
+            results[figure]["caption"])
+    assert "Wilson 95 % interval" in _text(
+        results[f"{layout.REPORT_FIGURES}/outcome_rates.png"]["caption"])
+
+    # tables: every .tex, in a subcategory, captioned with its paper counterpart or none
+    tables = {p: sub for sub, paths in categories["Tables"].items() for p in paths}
+    assert {Path(p).name for p in tables} == {
+        p.name for p in (ci_run / layout.REPORT_TABLES).glob("*.tex")}
+    assert tables[f"{layout.REPORT_TABLES}/static_authority_ci_static.tex"] == "Static authority"
+    for table, sub in tables.items():
+        labels, caption = results[table]["labels"], _text(results[table]["caption"])
+        assert sub != "Other tables" and labels["table"] == Path(table).name, table
+        assert caption.startswith(f"Table {Path(table).name}:"), table
+        assert ("No paper counterpart" in caption if labels["paper"] == "-"
+                else labels["paper"] in caption), table
+    assert results[f"{layout.REPORT_TABLES}/static_authority_ci_static.tex"]["labels"][
+        "paper"] == "Table I"
 
 
 def test_replay_is_drawn_verified_and_in_the_report(ci_run):

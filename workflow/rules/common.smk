@@ -111,3 +111,60 @@ def replay_spec(wildcards):
     """Input function: the session spec a replay (replay.smk) re-simulates."""
     return layout.SPEC.format(study=wildcards.study, condition=wildcards.condition,
                               session=wildcards.session)
+
+
+# `snakemake --report` (report.smk, replay.smk): subcategories and labels of the results.
+# Evaluated only when the report is built, not when the workflow runs.
+
+# Subcategory and paper counterpart ("-": none) of each LaTeX table of
+# results/report/tables/, by name or name prefix (first match). workflow/report/tables.rst
+# captions each and names the same paper counterpart (tests/workflow/test_report.py).
+REPORT_TABLE_KINDS = (
+    ("claims", "Claims and contrasts", "headline claims (protocol/paper.yaml)"),
+    ("contrasts", "Claims and contrasts", "Sec. IV-V"),
+    ("design", "Claims and contrasts", "-"),
+    ("runs", "Records and provenance", "-"),
+    ("exclusions", "Records and provenance", "-"),
+    ("deviations", "Records and provenance", "-"),
+    ("static_authority_", "Static authority", "Table I"),
+    ("ablation", "Physics-option ablation", "-"),
+    ("boundary_", "Boundary location", "Sec. V"),
+    ("stage2", "Boundary location", "Sec. V"),
+    ("selector_calibration_", "Selector decisions", "-"),
+    ("selector_", "Selector decisions", "-"),
+)
+
+
+def _report_table_kind(name):
+    """(subcategory, paper counterpart) of table ``name``.tex."""
+    for key, subcategory, paper in REPORT_TABLE_KINDS:
+        if name == key or (key.endswith("_") and name.startswith(key)):
+            return subcategory, paper
+    return "Other tables", "-"
+
+
+def report_table_subcategory(wildcards):
+    """Report subcategory of one table of results/report/tables/ (pattern {name}.tex)."""
+    return _report_table_kind(wildcards.name)[0]
+
+
+def report_table_labels(wildcards):
+    """Report labels of one table: its file and its paper counterpart."""
+    return {"table": f"{wildcards.name}.tex", "paper": _report_table_kind(wildcards.name)[1]}
+
+
+def report_figure_labels(wildcards):
+    """Report labels of one figure: its name and the paper figure it reproduces
+    (pipeline/report/figures.py)."""
+    from pipeline.report.figures import FIGURES  # matplotlib: only --report pays
+
+    paper = next((s.paper for s in FIGURES if s.name == wildcards.name), "-")
+    return {"figure": wildcards.name, "paper": paper}
+
+
+def replay_labels(wildcards):
+    """Report labels of one replay strip: which pair of which session, which arms."""
+    entry = replays.find(PROTOCOL, wildcards.study, wildcards.condition,
+                         int(wildcards.session), int(wildcards.pair))
+    return {"condition": wildcards.condition, "session": int(wildcards.session),
+            "pair": int(wildcards.pair), "arms": ", ".join(entry["arms"])}

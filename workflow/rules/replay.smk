@@ -2,6 +2,9 @@
 
 Each strip re-simulates the listed arms of one pair from its session spec and is refused
 unless the re-simulated events equal the study's run-table rows (pipeline/replays.py).
+In `snakemake --report` each strip is a result of category "Replays", subcategory its
+study, labelled with its condition, session, pair and arms (replay_labels in common.smk;
+caption: workflow/report/replay.rst).
 """
 
 
@@ -15,7 +18,8 @@ rule replay:
         runs=layout.STUDY_RUNS,
         code=SIM_CODE + PIPELINE_CODE,
     output:
-        layout.REPLAY,
+        report(layout.REPLAY, caption="../report/replay.rst", category="Replays",
+               subcategory="{study}", labels=replay_labels),
     params:
         python=PYTHON,
         profile=PROFILE,

@@ -2,7 +2,9 @@
 
 The figures and tables a profile yields depend on its studies (pipeline/report/figures.py
 skips a figure whose study kind is absent), so they are directory outputs. The report()
-wrappers and captions (workflow/report/*.rst) serve `snakemake --report`.
+wrappers, their categories, subcategories and labels and the captions (workflow/report/
+*.rst, Jinja-templated per file) serve `snakemake --report`; the subcategory and label
+functions are in common.smk. The replay strips are in category "Replays" (replay.smk).
 """
 
 
@@ -16,13 +18,19 @@ rule report:
         replays=REPLAYS,
         code=ANALYSIS_CODE + PIPELINE_CODE + REPORT_CODE,
     output:
-        md=report(layout.REPORT, caption="../report/report_md.rst", category="Report"),
+        md=report(layout.REPORT, caption="../report/report_md.rst", category="Report",
+                  subcategory="Reviewer report", labels={"format": "Markdown"}),
         html=report(layout.REPORT_HTML, caption="../report/report_html.rst",
-                    category="Report"),
+                    category="Report", subcategory="Reviewer report",
+                    labels={"format": "HTML (self-contained)"}),
         tables=report(directory(layout.REPORT_TABLES), patterns=["{name}.tex"],
-                      caption="../report/tables.rst", category="Tables"),
-        figures=report(directory(layout.REPORT_FIGURES), patterns=["{name}.png"],
-                       caption="../report/figures.rst", category="Figures"),
+                      caption="../report/tables.rst", category="Tables",
+                      subcategory=report_table_subcategory, labels=report_table_labels),
+        # the replay_*.png copies of the strips are left to category "Replays"
+        figures=report(directory(layout.REPORT_FIGURES),
+                       patterns=["{name,(?!replay_)[^/]+}.png"],
+                       caption="../report/figures.rst", category="Figures",
+                       subcategory="Paper figure analogues", labels=report_figure_labels),
     params:
         python=PYTHON,
         profile=PROFILE,
