@@ -17,13 +17,18 @@ def _with_replay(protocol_dir, **change):
     return info.value
 
 
-@pytest.mark.parametrize("profile, study", [("ci", "ci_selector"), ("default", "dart_s_35_13")])
-def test_repository_profiles_replay_dart_and_dart_s(profile, study):
+@pytest.mark.parametrize("profile, studies", [
+    ("ci", {"ci_selector": "a20_r1_v8"}),
+    ("default", {"dart_s_35_13": "a35_v13", "boundary_40_13": "a40_v13"}),
+])
+def test_repository_profiles_replay_dart_and_dart_s(profile, studies):
+    """The default profile also draws the paper's boundary condition (issue 6 §4)."""
     entries = replays.entries(protocol.load(profile, REPO / "protocol"))
-    assert entries == [{"study": study, "condition": entries[0]["condition"],
-                        "arms": ["dart", "dart_s"], "session": 1, "pair": 1}]
-    assert replays.path_of(entries[0]) == \
-        f"results/replays/{study}/{entries[0]['condition']}_s1_p1.png"
+    assert entries == [{"study": study, "condition": condition, "arms": ["dart", "dart_s"],
+                        "session": 1, "pair": 1} for study, condition in studies.items()]
+    assert [replays.path_of(e) for e in entries] == [
+        f"results/replays/{study}/{condition}_s1_p1.png"
+        for study, condition in studies.items()]
 
 
 @pytest.mark.parametrize("change, field, rule", [
