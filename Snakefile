@@ -27,6 +27,7 @@ include: "workflow/rules/endpoints.smk"
 include: "workflow/rules/calibrate.smk"
 include: "workflow/rules/effects.smk"
 include: "workflow/rules/decisions.smk"
+include: "workflow/rules/audit.smk"
 include: "workflow/rules/boundary.smk"
 include: "workflow/rules/replay.smk"
 include: "workflow/rules/report.smk"
@@ -39,6 +40,7 @@ localrules:
     calibration_tables,
     effects,
     decisions,
+    perturbation_audit,
     boundary_select,
     report,
 
@@ -52,4 +54,5 @@ rule all:
         expand(layout.CALIBRATION_TABLE, study=PROTOCOL.calibration_studies,
                table=calibration.TABLES),
         expand(layout.STUDY_DECISIONS, study=PROTOCOL.selector_studies),
+        expand(layout.STUDY_PERTURBATION, study=PROTOCOL.perturbation_studies),
         expand(layout.STUDY_BOUNDARY, study=PROTOCOL.boundary_studies),

@@ -12,6 +12,8 @@
                                --out results/S/decisions.parquet
     python -m pipeline boundary --profile P --study S --runs results/S/runs.parquet
                                --out results/S/boundary.parquet
+    python -m pipeline perturbation --profile P --study S
+                               --out results/S/perturbation.parquet
     python -m pipeline replay  --profile P --study S --condition C --session N --pair P
                                --spec F.json --runs results/S/runs.parquet --out F.png
     python -m pipeline report  --profile P --out results/report
@@ -35,6 +37,7 @@ from pipeline import (
     embedding,
     expand,
     freeze,
+    perturbation,
     protocol,
     provenance,
     stage2,
@@ -170,6 +173,24 @@ def cmd_boundary(args) -> None:
         endpoint=block["endpoint"], selection=json.loads(
             json.dumps(selection.as_record(), default=stage2._plain))))
     print(selection.reason)
+
+
+def cmd_perturbation(args) -> None:
+    """Write perturbation.parquet of a calibration study: the selector perturbation audit,
+    one row per (calibration point, angle error, speed error) query."""
+    proto = _frozen(args)
+    if args.study not in proto.perturbation_studies:
+        raise ProtocolError(proto.path(f"studies/{args.study}.yaml"),
+                            "calibration.perturbation_audit", "no perturbation audit",
+                            f"'{args.study}' is not a calibration study with an audit block")
+    rows, entry = embedding.load_tables(proto, args.study)
+    block = perturbation.audit_block(proto, args.study)
+    grid = perturbation.ErrorGrid.from_protocol(block)
+    frame = perturbation.audit(perturbation.audit_points(proto, args.study, rows), grid)
+    provenance.write_table(frame, args.out, provenance.make(
+        proto, study=args.study, calibration=entry, perturbation_audit=block))
+
+
 def cmd_replay(args) -> None:
     """Re-simulate one replay of the profile, verify it against the record, draw it."""
     from pipeline import replays
@@ -203,6 +224,7 @@ def parser() -> argparse.ArgumentParser:
                 ("effects", cmd_effects, ("study", "runs")),
                 ("decisions", cmd_decisions, ("study", "runs")),
                 ("boundary", cmd_boundary, ("study", "runs")),
+                ("perturbation", cmd_perturbation, ("study",)),
                 ("replay", cmd_replay, ("study", "condition", "session", "pair", "spec",
                                         "runs")),
                 ("report", cmd_report, ()))

@@ -24,7 +24,13 @@ def table_path(calibration_id: str, table: str) -> str:
 def load(protocol, study_id: str) -> tuple[dict[str, list[dict]], dict[str, Any]]:
     """The calibration tables of a selector study as row lists, and their provenance entry
     ``{"study": <calibration study>, "sha256": {<table>: <content hash>}}``."""
-    calibration_id = protocol.studies[study_id]["calibrated_by"]
+    return load_tables(protocol, protocol.studies[study_id]["calibrated_by"])
+
+
+def load_tables(protocol, calibration_id: str) -> tuple[dict[str, list[dict]],
+                                                        dict[str, Any]]:
+    """The tables of calibration study ``calibration_id`` as row lists, and their
+    provenance entry (as :func:`load`)."""
     rows, hashes = {}, {}
     for table in calibration.TABLES:
         path = Path(table_path(calibration_id, table))
@@ -47,15 +53,23 @@ def selector_params(protocol, study_id: str, condition: dict, selector: dict,
     """``selector`` (the arm's protocol params) completed with the condition's profile class
     and the rows of that class of each calibration table (fewer rows, same decisions:
     support box, radii and baseline are per class)."""
-    cls = profile_class(protocol, study_id, condition)
+    calibration_id = protocol.studies[study_id]["calibrated_by"]
+    return completed(selector, profile_class(protocol, study_id, condition), rows_by_table,
+                     calibration_id, f"condition '{condition['id']}' of study '{study_id}'")
+
+
+def completed(selector: dict, cls: str, rows_by_table: dict[str, list[dict]],
+              calibration_id: str, context: str) -> dict[str, Any]:
+    """``selector`` with ``profile_class`` = ``cls`` and the rows of class ``cls`` of each
+    table of calibration study ``calibration_id``; ``context`` names the condition in the
+    error raised when a table has no row of the class."""
     embedded = {name: [row for row in rows if row["profile_class"] == cls]
                 for name, rows in rows_by_table.items()}
     empty = [name for name, rows in embedded.items() if not rows]
     if empty:
-        calibration_id = protocol.studies[study_id]["calibrated_by"]
         raise ProtocolError(table_path(calibration_id, empty[0]), "profile_class",
                             "no calibration rows of the condition's profile class",
-                            f"'{cls}' (condition '{condition['id']}' of study '{study_id}'): "
+                            f"'{cls}' ({context}): "
                             "the calibration runs produced no usable pair or run there")
     return {**selector, "profile_class": cls, **embedded}
 

@@ -169,6 +169,13 @@ class Protocol:
         return [s for s, doc in self.studies.items() if "calibration" in doc]
 
     @property
+    def perturbation_studies(self) -> list[str]:
+        """Selected calibration studies that declare a selector perturbation audit
+        (``calibration.perturbation_audit``), in profile order."""
+        return [s for s in self.calibration_studies
+                if "perturbation_audit" in self.studies[s]["calibration"]]
+
+    @property
     def selector_studies(self) -> list[str]:
         """Selected studies whose selector arms embed a calibration (``calibrated_by``)."""
         return [s for s, doc in self.studies.items() if "calibrated_by" in doc]

@@ -225,8 +225,6 @@ def check_selector_study(protocol, study_id: str) -> None:
     """Selector arms need ``calibrated_by`` (and it needs one): a calibration study of the
     profile that classes every condition's terrain; an arm's merged selector params must
     still satisfy the controllers schema."""
-    from pipeline import protocol as loader
-
     rel = f"studies/{study_id}.yaml"
     file = protocol.path(rel)
     study = protocol.documents[rel]
@@ -259,21 +257,67 @@ def check_selector_study(protocol, study_id: str) -> None:
             raise ProtocolError(file, where, "profile class not calibrated",
                                 f"no condition of study '{calibration_id}' is of class "
                                 f"'{cls}'{note}")
-    schema = loader.load_schema("controllers")
-    selector_schema = {"$defs": schema["$defs"], "$ref": "#/$defs/selector"}
     for index in selector_arms:
         arm = study["arms"][index]
-        if "params" not in arm:
-            continue
-        named = protocol.controllers[arm["controller"]]
-        merged = platform.deep_merge(named.get("params", {}), arm["params"])
-        try:
-            loader.validate(merged.get("selector"), selector_schema, file)
-        except ProtocolError as exc:
-            field = f"arms[{index}].params.selector" + (f".{exc.field}" if exc.field else "")
-            raise ProtocolError(file, field, exc.rule,
-                                f"{exc.detail} (merged over controller '{arm['controller']}')"
-                                ) from None
+        if "params" in arm:
+            _check_merged_selector(protocol, arm["controller"], arm["params"], file,
+                                   f"arms[{index}].params")
+
+
+def _check_merged_selector(protocol, controller: str, params: dict, file: str,
+                           where: str) -> dict:
+    """``params`` deep-merged over selector ``controller``'s params must still satisfy the
+    controllers schema's ``$defs.selector``; errors name ``<where>.selector.<key>``.
+    Returns the merged ``selector`` mapping."""
+    from pipeline import protocol as loader
+
+    schema = loader.load_schema("controllers")
+    selector_schema = {"$defs": schema["$defs"], "$ref": "#/$defs/selector"}
+    merged = platform.deep_merge(protocol.controllers[controller].get("params", {}), params)
+    try:
+        loader.validate(merged.get("selector"), selector_schema, file)
+    except ProtocolError as exc:
+        field = f"{where}.selector" + (f".{exc.field}" if exc.field else "")
+        raise ProtocolError(file, field, exc.rule,
+                            f"{exc.detail} (merged over controller '{controller}')") from None
+    return merged["selector"]
+
+
+ESTIMATE_OFFSETS = ("angle_estimate_offset_deg", "speed_estimate_offset_mps")
+"""Selector keys the perturbation audit's grid sets (docs/selector.md section 6)."""
+
+
+def check_perturbation_audit(protocol, study_id: str) -> None:
+    """A calibration study's ``calibration.perturbation_audit``: a selector controller
+    without the speed gate (the audit's planned speed is the calibration point's), whose
+    params merged with the block's still satisfy the selector schema and leave the
+    estimate offsets to the grid."""
+    rel = f"studies/{study_id}.yaml"
+    file = protocol.path(rel)
+    block = protocol.documents[rel]["calibration"].get("perturbation_audit")
+    if block is None:
+        return
+    where = "calibration.perturbation_audit"
+    name = block["controller"]
+    controller = protocol.controllers.get(name)
+    if controller is None:
+        raise ProtocolError(file, f"{where}.controller", "unknown controller",
+                            f"'{name}' is not in {protocol.path('controllers.yaml')}")
+    if controller["action"] != "selector":
+        raise ProtocolError(file, f"{where}.controller", "the audit needs a selector controller",
+                            f"'{name}' has action '{controller['action']}'")
+    if controller["speed_gate"]:
+        raise ProtocolError(file, f"{where}.controller",
+                            "the audited selector runs without the speed gate",
+                            f"'{name}': the planned speed is the calibration point's speed")
+    selector = _check_merged_selector(protocol, name, block.get("params", {}), file,
+                                      f"{where}.params")
+    own = block.get("params", {}).get("selector", {})
+    for key in ESTIMATE_OFFSETS:
+        if key in selector:
+            field = f"{where}.params.selector.{key}" if key in own else f"{where}.controller"
+            raise ProtocolError(file, field, "the audit grid sets the estimate offsets",
+                                f"'{key}' is set (controller '{name}'); remove it")
 
 
 def check_boundary(protocol, study_id: str) -> None:
@@ -442,6 +486,7 @@ def check(protocol) -> None:
     check_seeds(protocol)
     for study_id in protocol.calibration_studies:
         check_calibration(protocol, study_id)
+        check_perturbation_audit(protocol, study_id)
     for study_id in protocol.profile_doc["studies"]:
         check_selector_study(protocol, study_id)
     for study_id in protocol.boundary_studies:

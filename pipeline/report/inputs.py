@@ -1,5 +1,5 @@
-"""Inputs of the report: run, effects, boundary and decisions tables, traces, and the
-condition table.
+"""Inputs of the report: run, effects, boundary, decisions and perturbation-audit tables,
+traces, and the condition table.
 
 Every Parquet file is refused unless it carries the frozen protocol hash
 (``pipeline.tables.check_same_protocol``).
@@ -72,6 +72,25 @@ def load_decisions(protocol) -> dict[str, SelectorDecisions]:
                  layout.STUDY_DECISIONS.format(study=study_id)]
         prov = {p: tables.check_same_protocol(Path(p), protocol) for p in paths}
         out[study_id] = SelectorDecisions(pq.read_table(paths[1]).to_pandas(), prov)
+    return out
+
+
+@dataclass(frozen=True)
+class PerturbationAudit:
+    """perturbation.parquet of one calibration study and its provenance (the audit block
+    and the calibration tables' hashes)."""
+
+    frame: pd.DataFrame
+    provenance: dict
+
+
+def load_perturbation(protocol) -> dict[str, PerturbationAudit]:
+    """perturbation.parquet of every calibration study with an audit, in profile order."""
+    out = {}
+    for study_id in protocol.perturbation_studies:
+        path = Path(layout.STUDY_PERTURBATION.format(study=study_id))
+        prov = tables.check_same_protocol(path, protocol)
+        out[study_id] = PerturbationAudit(pq.read_table(path).to_pandas(), prov)
     return out
 
 

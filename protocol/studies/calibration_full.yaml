@@ -20,6 +20,18 @@ calibration:
                     tabletop_35: tabletop, tabletop_40: tabletop, tabletop_45: tabletop,
                     washboard_35: tabletop}
   outcome_rule: {min_success_difference: 2, min_preset_rate: 0.8}
+  # Selector perturbation audit (paper Sec. V after Table I; pipeline/perturbation.py):
+  # the dart_s decision at every point above with angle- and speed-estimate errors over
+  # this grid, against the error-free decision. The grid is ours: the paper reports 3465
+  # queries at 21 conditions (165 per condition) without the grid; 165 = 11 x 15 is
+  # 11 angle errors (-2.5 ... 2.5 deg, step 0.5) x 15 speed errors (-0.35 ... 0.35 m/s,
+  # step 0.05), which covers the paper's +-0.5 deg / +-0.2 m/s box, its +-2.5 deg angle
+  # error and its speed errors >= 0.25 m/s.
+  perturbation_audit:
+    controller: dart_s
+    angle_error_deg: [-2.5, -2.0, -1.5, -1.0, -0.5, 0.0, 0.5, 1.0, 1.5, 2.0, 2.5]
+    speed_error_mps: [-0.35, -0.3, -0.25, -0.2, -0.15, -0.1, -0.05, 0.0, 0.05, 0.1, 0.15,
+                      0.2, 0.25, 0.3, 0.35]
 conditions:
   - {id: a35_v10, terrain: tabletop_35, entry_speed_mps: 10.0}
   - {id: a35_v11, terrain: tabletop_35, entry_speed_mps: 11.0}

@@ -22,6 +22,17 @@ calibration:
   # eligible iff k_preset - k_dart >= 2 and k_preset / n_preset >= 0.8 (n = 6 pairs per
   # point); our placeholders: the paper states no threshold
   outcome_rule: {min_success_difference: 2, min_preset_rate: 0.8}
+  # Selector perturbation audit (paper Sec. V after Table I; pipeline/perturbation.py):
+  # the dart_s decision at every point above with angle- and speed-estimate errors over
+  # this grid, against the error-free decision. The grid is ours and the same as
+  # calibration_full's (the paper gives 165 queries per condition, not the grid):
+  # 11 angle errors (-2.5 ... 2.5 deg, step 0.5) x 15 speed errors (-0.35 ... 0.35 m/s,
+  # step 0.05), 5 points x 165 = 825 queries.
+  perturbation_audit:
+    controller: dart_s
+    angle_error_deg: [-2.5, -2.0, -1.5, -1.0, -0.5, 0.0, 0.5, 1.0, 1.5, 2.0, 2.5]
+    speed_error_mps: [-0.35, -0.3, -0.25, -0.2, -0.15, -0.1, -0.05, 0.0, 0.05, 0.1, 0.15,
+                      0.2, 0.25, 0.3, 0.35]
 conditions:
   - {id: a35_v12_5, terrain: tabletop_35, entry_speed_mps: 12.5}
   - {id: a35_v13, terrain: tabletop_35, entry_speed_mps: 13.0}

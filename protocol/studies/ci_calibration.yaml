@@ -13,6 +13,19 @@ physics_dt_s: 0.001
 calibration:
   profile_classes: {tabletop_20: ci_tabletop_r1}
   outcome_rule: {min_success_difference: 0, min_preset_rate: 0.0}
+  # the perturbation audit with ci_selector's DART-S arm (delta_angle 0, delta_speed 0.1,
+  # radii 0.75) on a 3 x 3 grid of estimate errors (ours), so the ci run builds the stage
+  perturbation_audit:
+    controller: dart_s
+    params:
+      selector:
+        delta_angle_deg: 0.0
+        delta_speed_mps: 0.1
+        support:
+          calmap_radius: {static: 0.75, timed: 0.75}
+          outcome_radius: {static: 0.75, timed: 0.75}
+    angle_error_deg: [-0.5, 0.0, 0.5]
+    speed_error_mps: [-0.3, 0.0, 0.3]
 conditions:
   - id: a20_r1_v7_5
     terrain: tabletop_20

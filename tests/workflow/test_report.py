@@ -59,6 +59,21 @@ def test_selector_decisions_section_for_ci_selector(ci_run):
         assert f"| ci_calibration | {table} | {digest} |" in section
 
 
+def test_perturbation_audit_section_for_ci_calibration(ci_run):
+    path = ci_run / layout.STUDY_PERTURBATION.format(study="ci_calibration")
+    audit = pq.read_table(path).to_pandas()
+    block = provenance.read_provenance(path)["perturbation_audit"]
+    queries = 2 * len(block["angle_error_deg"]) * len(block["speed_error_mps"])
+    assert len(audit) == queries
+    section = _section((ci_run / layout.REPORT).read_text(), "Selector perturbation audit")
+    assert f"Study `ci_calibration` ({queries} queries at 2 calibration point(s))" in section
+    assert f"| queries | 3465 | {queries} |" in section
+    assert f"| harmful flips | 66 | {int(audit['harmful'].sum())} |" in section
+    tables = {p.name for p in (ci_run / layout.REPORT_TABLES).glob("*.tex")}
+    assert {f"perturbation{part}_ci_calibration.tex"
+            for part in ("", "_errors", "_conditions", "_invariance")} <= tables
+
+
 def test_every_contrast_appears_exactly_once(ci_run):
     section = _section((ci_run / layout.REPORT).read_text(), "Contrasts")
     tex = (ci_run / layout.REPORT_TABLES / "contrasts.tex").read_text()

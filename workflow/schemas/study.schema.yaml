@@ -9,6 +9,11 @@ required: [study, description, seed, noise, sessions, pairs_per_session, timeout
            physics_dt_s, conditions, arms]
 $defs:
   id: {type: string, pattern: "^[a-z][a-z0-9_]*$", maxLength: 48}
+  error_grid:
+    type: array
+    minItems: 1
+    uniqueItems: true
+    items: {type: number, minimum: -100, maximum: 100}
 properties:
   study:
     allOf:
@@ -57,6 +62,28 @@ properties:
         properties:
           min_success_difference: {type: integer}
           min_preset_rate: {type: number, minimum: 0, maximum: 1}
+      perturbation_audit:
+        type: object
+        additionalProperties: false
+        required: [controller, angle_error_deg, speed_error_mps]
+        description: >
+          Selector perturbation audit (docs/pipeline.md section 1; paper Sec. V): the
+          decision of the named selector, with this study's tables, at every calibration
+          point for every (angle error, speed error) of the grid (input-estimate errors,
+          estimate minus truth), against the unperturbed decision; selector queries, no
+          simulation. Output results/<study>/perturbation.parquet.
+        properties:
+          controller:
+            $ref: "#/$defs/id"
+            description: a selector controller in protocol/controllers.yaml (its params.selector)
+          params:
+            type: object
+            description: >
+              merged over the controller's params as an arm's params are (e.g. the
+              delta_angle_deg / support of the selector study deployed on this calibration);
+              not the estimate offsets, which the grid sets
+          angle_error_deg: {$ref: "#/$defs/error_grid", description: "angle-estimate errors (deg)"}
+          speed_error_mps: {$ref: "#/$defs/error_grid", description: "speed-estimate errors (m/s)"}
   boundary:
     type: object
     additionalProperties: false
