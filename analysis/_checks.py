@@ -6,10 +6,15 @@ what is wrong with it (SPEC §9: bad input is an error, never silently repaired)
 
 from __future__ import annotations
 
+import math
+from collections.abc import Mapping
+
 import numpy as np
 import pandas as pd
 
 ALTERNATIVES = ("two-sided", "greater", "less")
+WEIGHT_SUM_TOL = 1e-12
+"""Largest |Σ w| of a contrast's weights (pipeline/semantics.py uses the same)."""
 
 
 def check_alternative(alternative: str) -> str:
@@ -19,6 +24,23 @@ def check_alternative(alternative: str) -> str:
             f"alternative must be one of {ALTERNATIVES}, got {alternative!r}"
         )
     return alternative
+
+
+def check_weights(weights, what: str) -> dict[str, float]:
+    """Contrast weights ``{what: coefficient}`` as ``{str: float}``: at least two, each a
+    finite nonzero number, summing to zero (``math.fsum`` within :data:`WEIGHT_SUM_TOL`).
+    ``what`` ("arm", "condition") names the keys in the messages."""
+    if not isinstance(weights, Mapping) or len(weights) < 2:
+        raise ValueError(f"weights must map at least two {what}s to coefficients, "
+                         f"got {weights!r}")
+    for key, v in weights.items():
+        if isinstance(v, bool) or not isinstance(v, int | float) or not math.isfinite(v) \
+                or v == 0:
+            raise ValueError(f"weight of {what} {key!r} must be a nonzero number, got {v!r}")
+    total = math.fsum(weights.values())
+    if abs(total) > WEIGHT_SUM_TOL:
+        raise ValueError(f"weights must sum to zero (a contrast), got sum {total}")
+    return {str(k): float(v) for k, v in weights.items()}
 
 
 def check_confidence(confidence: float) -> float:

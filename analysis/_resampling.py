@@ -54,9 +54,38 @@ class BootstrapResult:
         return (self.low, self.high)
 
 
-def _percentile_interval(dist: np.ndarray, confidence: float) -> tuple[float, float]:
+def percentile_interval(dist: np.ndarray, confidence: float) -> tuple[float, float]:
     lo, hi = np.quantile(dist, [(1.0 - confidence) / 2.0, (1.0 + confidence) / 2.0])
     return float(lo), float(hi)
+
+
+def cluster_replicates(d: np.ndarray, r_s: np.ndarray, n_resamples: int,
+                       rng: np.random.Generator) -> np.ndarray:
+    """θ* of ``n_resamples`` two-level cluster-bootstrap replicates (SPEC §9).
+
+    ``d`` holds the paired differences grouped by session (session 0's R_0 values first,
+    then session 1's, ...), ``r_s`` the R_s. One replicate draws S sessions with
+    replacement, then R_s pairs with replacement within every drawn copy; θ* is the mean
+    over the S copies of the copy's mean. Per chunk the session indices are drawn first,
+    then the pair indices, from ``rng``.
+    """
+    n_sessions = r_s.size
+    offsets = np.concatenate(([0], np.cumsum(r_s)[:-1]))
+    r_max = int(r_s.max())
+    cols = np.arange(r_max)
+    per_rep = n_sessions * r_max
+    chunk = max(1, CHUNK_ELEMENTS // per_rep)
+    dist = np.empty(n_resamples)
+    for start in range(0, n_resamples, chunk):
+        n = min(chunk, n_resamples - start)
+        s_idx = rng.integers(0, n_sessions, size=(n, n_sessions))
+        r_draw = r_s[s_idx]                                   # (n, S)
+        pick = rng.integers(0, r_draw[..., None], size=(n, n_sessions, r_max))
+        mask = cols < r_draw[..., None]                       # (n, S, r_max)
+        vals = d[offsets[s_idx][..., None] + np.where(mask, pick, 0)]
+        copy_means = np.where(mask, vals, 0.0).sum(axis=-1) / r_draw
+        dist[start:start + n] = copy_means.mean(axis=-1)
+    return dist
 
 
 def cluster_bootstrap(a, b, session, n_resamples: int = 10_000, confidence: float = 0.95,
@@ -79,26 +108,10 @@ def cluster_bootstrap(a, b, session, n_resamples: int = 10_000, confidence: floa
     d = (a - b)[order]
     n_sessions = len(labels)
     r_s = np.bincount(codes, minlength=n_sessions)
-    offsets = np.concatenate(([0], np.cumsum(r_s)[:-1]))
     session_means = np.bincount(codes, weights=a - b, minlength=n_sessions) / r_s
     estimate = float(np.mean(session_means))
-
-    r_max = int(r_s.max())
-    cols = np.arange(r_max)
-    rng = np.random.default_rng(seed)
-    per_rep = n_sessions * r_max
-    chunk = max(1, CHUNK_ELEMENTS // per_rep)
-    dist = np.empty(n_resamples)
-    for start in range(0, n_resamples, chunk):
-        n = min(chunk, n_resamples - start)
-        s_idx = rng.integers(0, n_sessions, size=(n, n_sessions))
-        r_draw = r_s[s_idx]                                   # (n, S)
-        pick = rng.integers(0, r_draw[..., None], size=(n, n_sessions, r_max))
-        mask = cols < r_draw[..., None]                       # (n, S, r_max)
-        vals = d[offsets[s_idx][..., None] + np.where(mask, pick, 0)]
-        copy_means = np.where(mask, vals, 0.0).sum(axis=-1) / r_draw
-        dist[start:start + n] = copy_means.mean(axis=-1)
-    low, high = _percentile_interval(dist, confidence)
+    dist = cluster_replicates(d, r_s, n_resamples, np.random.default_rng(seed))
+    low, high = percentile_interval(dist, confidence)
     return BootstrapResult(estimate, low, high, confidence, n_resamples, seed, dist)
 
 
@@ -118,5 +131,5 @@ def median_bootstrap(differences, n_resamples: int = 10_000, confidence: float =
         n = min(chunk, n_resamples - start)
         idx = rng.integers(0, d.size, size=(n, d.size))
         dist[start:start + n] = np.median(d[idx], axis=1)
-    low, high = _percentile_interval(dist, confidence)
+    low, high = percentile_interval(dist, confidence)
     return BootstrapResult(float(np.median(d)), low, high, confidence, n_resamples, seed, dist)

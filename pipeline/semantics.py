@@ -13,7 +13,7 @@ CALIBRATION_ACTIONS = ("neutral", "static", "timed")
 """Ground actions of calibration arms: the DART arm (neutral) and the forced presets."""
 DART_LAWS = ("dart", "dart_unguarded")
 WEIGHT_SUM_TOL = 1e-12
-"""Largest |sum of the weights| of a weighted contrast (analysis.contrasts uses the same)."""
+"""Largest |sum of the weights| of a weighted contrast (analysis._checks uses the same)."""
 
 
 def _unique(items: list[dict], key: str, file: str, where: str) -> None:
@@ -42,17 +42,34 @@ def _check_arm_pair(block: dict, keys: tuple[str, str], arms: set[str], study_id
                             f"both are '{block[keys[0]]}'")
 
 
-def _check_weights(weights: dict, arms: set[str], study_id: str, file: str,
-                   where: str) -> None:
-    """A weighted contrast: its arms are arms of the study and its weights sum to zero
-    (math.fsum within WEIGHT_SUM_TOL, as ``analysis.contrasts.ContrastSpec``). The schema
-    gives at least two arms with nonzero weights."""
-    _check_arms({f"{where}.weights.{arm}": arm for arm in weights}, arms, study_id, file)
+def _check_zero_sum(weights: dict, file: str, where: str) -> None:
+    """The weights of a contrast sum to zero (math.fsum within WEIGHT_SUM_TOL, as
+    ``analysis._checks.check_weights``); ``where`` names the mapping."""
     total = math.fsum(weights.values())
     if abs(total) > WEIGHT_SUM_TOL:
-        raise ProtocolError(file, f"{where}.weights", "weights must sum to zero",
+        raise ProtocolError(file, where, "weights must sum to zero",
                             f"sum is {total:g} over "
-                            + ", ".join(f"{arm}: {w:g}" for arm, w in weights.items()))
+                            + ", ".join(f"{key}: {w:g}" for key, w in weights.items()))
+
+
+def _check_weights(weights: dict, arms: set[str], study_id: str, file: str,
+                   where: str) -> None:
+    """A weighted contrast: its arms are arms of the study and its weights sum to zero.
+    The schema gives at least two arms with nonzero weights."""
+    _check_arms({f"{where}.weights.{arm}": arm for arm in weights}, arms, study_id, file)
+    _check_zero_sum(weights, file, f"{where}.weights")
+
+
+def _check_condition_weights(weights: dict, conditions: set[str], study_id: str, file: str,
+                             where: str) -> None:
+    """A condition-weighted contrast: its conditions are conditions of the study and its
+    weights sum to zero. The schema gives at least two conditions with nonzero weights."""
+    for condition in weights:
+        if condition not in conditions:
+            raise ProtocolError(file, f"{where}.conditions.{condition}", "unknown condition",
+                                f"'{condition}' is not a condition of study '{study_id}' "
+                                f"(conditions: {', '.join(sorted(conditions))})")
+    _check_zero_sum(weights, file, f"{where}.conditions")
 
 
 def _file_named(protocol, rel: str, key: str) -> None:
@@ -348,8 +365,9 @@ def _check_ladder_endpoint(endpoint: str, file: str) -> None:
 
 
 def check_family(protocol, family_id: str, seen_contrasts: dict[str, str]) -> None:
-    """References of one claim family: its study, conditions, arms (two different arms, or
-    weights on arms of the study summing to zero) and gate sets."""
+    """References of one claim family: its study, conditions (one, or weights on conditions
+    of the study summing to zero), arms (two different arms, or weights on arms of the
+    study summing to zero) and gate sets."""
     rel = f"claims/{family_id}.yaml"
     file = protocol.path(rel)
     family = protocol.documents[rel]
@@ -367,7 +385,10 @@ def check_family(protocol, family_id: str, seen_contrasts: dict[str, str]) -> No
             raise ProtocolError(file, f"{where}.id", "duplicate contrast id",
                                 f"'{contrast['id']}' is also in {seen_contrasts[contrast['id']]}")
         seen_contrasts[contrast["id"]] = file
-        if contrast["condition"] not in conditions:
+        if "conditions" in contrast:
+            _check_condition_weights(contrast["conditions"], conditions, family["study"],
+                                     file, where)
+        elif contrast["condition"] not in conditions:
             raise ProtocolError(file, f"{where}.condition", "unknown condition",
                                 f"'{contrast['condition']}' is not a condition of study "
                                 f"'{family['study']}'")

@@ -104,21 +104,22 @@ def effects_table(protocol, study_id: str, runs: pd.DataFrame) -> pd.DataFrame:
 
 
 def not_run_contrasts(protocol, study_id: str, specs: list[dict]) -> dict[str, str]:
-    """Contrast id -> reason, for the contrasts at a located condition whose stage 1 chose
-    no point (``pipeline.located``). A pending located condition is refused: its stage 1
-    must be locked before the study is analysed."""
+    """Contrast id -> reason, for the contrasts at (or, condition-weighted, over) a located
+    condition whose stage 1 chose no point (``pipeline.located``). A pending located
+    condition is refused: its stage 1 must be locked before the study is analysed."""
     states = located.of_study(protocol.located, study_id)
     out = {}
     for spec in specs:
-        state = states.get(spec["condition"])
-        if state is None or state.status == located.RESOLVED:
-            continue
-        if state.status == located.PENDING:
-            raise ProtocolError(protocol.path(f"studies/{study_id}.yaml"),
-                                f"conditions.{spec['condition']}", "located condition pending",
-                                f"{state.reason}; run the boundary step of '{state.source}' "
-                                "first")
-        out[spec["id"]] = f"located from '{state.source}': {state.reason}"
+        for condition in spec.get("conditions") or [spec["condition"]]:
+            state = states.get(condition)
+            if state is None or state.status == located.RESOLVED:
+                continue
+            if state.status == located.PENDING:
+                raise ProtocolError(protocol.path(f"studies/{study_id}.yaml"),
+                                    f"conditions.{condition}", "located condition pending",
+                                    f"{state.reason}; run the boundary step of "
+                                    f"'{state.source}' first")
+            out.setdefault(spec["id"], f"located from '{state.source}': {state.reason}")
     return out
 
 

@@ -76,7 +76,8 @@ claims:
     section: Sec. V-C, Fig. 4
     claim: an 11.5-12 m/s valley in the preset's landing response on the 35 deg tabletop
     paper: global valley -14.93 deg (CI -16.46 ... -13.34), Holm Wilcoxon p = 1.86e-9; local -1.84 deg (CI -3.52 ... -0.13), p = 0.0303
-    contrasts: []
+    contrasts: [sl_valley_global, sl_valley_local]
+    expected_sign: -1
   - id: timing_11_5
     section: Sec. V-C
     claim: the 0.35 s timing action beats the static preset at 11.5 m/s (post-touchdown)

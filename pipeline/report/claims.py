@@ -27,7 +27,7 @@ import pandas as pd
 
 from pipeline import protocol as protocol_loader
 from pipeline.errors import ProtocolError
-from pipeline.report.contrasts import arm_counts, formula
+from pipeline.report.contrasts import arm_counts, contrast_text
 from pipeline.report.document import cell
 
 PAPER_FILE = "paper.yaml"
@@ -124,7 +124,7 @@ def describe_row(r: dict) -> str:
               f"{r['ci_high'] * factor:+.3g}]" if not pd.isna(r["effect"]) else "no effect")
     result = ("" if r["status"] != "confirmatory" else
               "; claim passes" if _passes(r, None) else "; claim fails")
-    return (f"{r['id']} ({r['status']}, {formula(r['arms'], r['weights'])}): {counts}{effect}, "
+    return (f"{r['id']} ({r['status']}, {contrast_text(r)}): {counts}{effect}, "
             f"Holm p = {cell(r['p_holm'])}{result}")
 
 

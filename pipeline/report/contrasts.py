@@ -1,9 +1,12 @@
 """The contrast table: one row per prespecified contrast (SPEC §9; paper Sec. IV-V).
 
-Per row: the contrast (arm A - arm B, or the weighted sum of a ``weights`` contrast), k/n
-per arm (binary endpoints), for two-arm contrasts Wilson 95 % intervals and arm means, the
-session-equal effect with its two-level cluster-bootstrap interval, raw and Holm p (exact
-sign-flip; Holm within the claim family), LOSO, every gate and ``claim_passes``. Every
+Per row: the contrast (arm A - arm B, the weighted sum of a ``weights`` contrast, or the
+condition-weighted sum of arm-difference effects of a ``conditions`` contrast), k/n per
+arm (binary endpoints at one condition), for two-arm contrasts at one condition Wilson
+95 % intervals and arm means, the effect with its two-level cluster-bootstrap interval,
+the test (exact sign-flip at one condition, exact Wilcoxon over session tuples across
+conditions), raw and Holm p (Holm within the claim family), LOSO, every gate and
+``claim_passes``. Every
 value is a column of an effects Parquet row (``analysis.contrasts.contrast_table``).
 """
 
@@ -41,11 +44,29 @@ def formula(arms, weights) -> str:
     return text
 
 
+def contrast_text(r: dict) -> str:
+    """The contrast of an effects row as text. One condition: :func:`formula` of its arms.
+    Condition-weighted (``conditions``): the condition weights applied to the arm
+    difference, e.g. ``0.5*[a35_v11_5] + 0.5*[a35_v12] - 0.5*[a35_v10] - 0.5*[a35_v13]
+    of (preset - natural)``, where [c] is the effect of the arm difference at c."""
+    arms = formula(r["arms"], r["weights"])
+    if not len(r["conditions"]):
+        return arms
+    bracketed = [f"[{c}]" for c in r["conditions"]]
+    return f"{formula(bracketed, list(r['condition_weights']))} of ({arms})"
+
+
+def condition_text(r: dict) -> str:
+    """The condition of a row; the conditions, joined by ", ", of a condition-weighted row."""
+    return ", ".join(r["conditions"]) if len(r["conditions"]) else r["condition"]
+
+
 def arm_counts(r: dict) -> str:
     """k/n per arm of a binary effects row (``k_by_arm`` over the ``n_pairs`` pairs of the
-    analysis set), e.g. ``joint 24/24, preset 14/24``; empty for a continuous endpoint or
-    a row without pairs."""
-    if not r["binary"] or not r["n_pairs"]:
+    analysis set), e.g. ``joint 24/24, preset 14/24``; empty for a continuous endpoint, a
+    row without pairs and a condition-weighted row (no ``k_by_arm``: its per-condition
+    rows give k/n)."""
+    if not r["binary"] or not r["n_pairs"] or not len(r["k_by_arm"]):
         return ""
     return ", ".join(f"{arm} {int(k)}/{int(r['n_pairs'])}"
                      for arm, k in zip(r["arms"], r["k_by_arm"], strict=True))
@@ -54,13 +75,14 @@ def arm_counts(r: dict) -> str:
 def contrast_rows(effects: pd.DataFrame) -> pd.DataFrame:
     """The report view of every effects row (profile order), one row per contrast.
 
-    Wilson and mean columns are those of arm A and arm B of a two-arm contrast (empty for
-    a ``weights`` contrast, whose k/n per arm is in the ``k/n`` column)."""
+    Wilson and mean columns are those of arm A and arm B of a two-arm contrast at one
+    condition (empty for a ``weights`` contrast, whose k/n per arm is in the ``k/n``
+    column, and for a condition-weighted one, whose per-condition rows give them)."""
     rows = []
     for r in effects.to_dict("records"):
         rows.append({
             "study": r["study"], "id": r["id"], "family": r["family"], "status": r["status"],
-            "condition": r["condition"], "contrast": formula(r["arms"], r["weights"]),
+            "condition": condition_text(r), "contrast": contrast_text(r),
             "endpoint": r["endpoint"], "alternative": r["alternative"],
             "k/n": arm_counts(r),
             "Wilson A": interval(r["wilson_a_low"], r["wilson_a_high"]),
@@ -68,7 +90,8 @@ def contrast_rows(effects: pd.DataFrame) -> pd.DataFrame:
             "mean A": r["mean_a"], "mean B": r["mean_b"],
             "S": r["n_sessions"], "pairs": r["n_pairs"],
             "effect": r["effect"], "cluster CI": interval(r["ci_low"], r["ci_high"]),
-            "p raw": r["p_raw"], "p Holm": r["p_holm"], "LOSO": flag(r["loso"]),
+            "test": r["test"], "p raw": r["p_raw"], "p Holm": r["p_holm"],
+            "LOSO": flag(r["loso"]),
             **{g.removeprefix("gate_"): flag(r.get(g)) for g in GATES},
             "gates": flag(r["gates_pass"]), "claim": flag(r["claim_passes"]),
             "note": r.get("note") or "",

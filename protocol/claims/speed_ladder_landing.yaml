@@ -1,6 +1,6 @@
 # Per-speed landing-pitch difference (paper medians +13.20/+2.85/-1.35/-3.00/+13.25 deg) and
 # release-rate contribution (+9.0 ... +0.5/0.0 ... +6.0 deg/s): descriptive (the confirmatory
-# tests are the valley contrasts, not expressible yet).
+# tests are the valley contrasts, claims/speed_ladder_valley.yaml).
 family: speed_ladder_landing
 description: >
   per-speed landing-pitch and takeoff-rate differences on the 35 deg ladder

@@ -1,7 +1,8 @@
 # 35 deg tabletop speed ladder (SPEC section 11, paper Fig. 4: 10/11/11.5/12/13 m/s, 30 pairs
 # each): natural versus static nose-up preset, 10 x 3 per speed. The paper's prespecified
-# valley contrasts (global and local: differences of preset effects between speeds) cannot be
-# expressed yet (docs/pipeline.md section 10); the per-speed rows are what the format states.
+# valley contrasts (global and local: weighted sums of the per-speed preset effects) are the
+# condition-weighted contrasts of claims/speed_ladder_valley.yaml; the per-speed rows are in
+# claims/speed_ladder_landing.yaml and claims/speed_ladder_takeoff.yaml.
 study: speed_ladder_35
 description: >
   35 deg tabletop at 10/11/11.5/12/13 m/s: natural versus static nose-up preset; 10 sessions x 3 pairs.

@@ -2,6 +2,7 @@
 
 import itertools
 
+import numpy as np
 import pytest
 
 from pipeline import design, protocol
@@ -69,3 +70,40 @@ def test_descriptive_contrasts_are_not_refused(protocol_dir):
 def test_default_profile_design_passes(protocol_dir):
     rows = design.check(protocol.load("default", protocol_dir))
     assert all(r["reachable"] for r in rows if r["status"] == "confirmatory")
+
+
+@pytest.mark.parametrize("tuples", [3, 6, 10])
+def test_min_p_is_the_exact_tuple_wilcoxon_minimum(tuples):
+    """All J session-tuple values of one sign: scipy's exact Wilcoxon gives 2^-J."""
+    from scipy import stats
+
+    d = -np.arange(1.0, tuples + 1)
+    assert stats.wilcoxon(d, alternative="less", method="exact").pvalue == pytest.approx(
+        design.min_attainable_p(tuples, "less"), rel=1e-12)
+    assert stats.wilcoxon(d, method="exact").pvalue == pytest.approx(
+        design.min_attainable_p(tuples, "two-sided"), rel=1e-12)
+
+
+def _condition_weighted_ci(protocol_dir, sessions):
+    edit_yaml(protocol_dir / "studies" / "ci_static.yaml",
+              lambda d: (d.update(sessions=sessions), d["conditions"].append(
+                  {"id": "flat_v1", "terrain": "flat", "entry_speed_mps": 1.0})))
+
+    def change(doc):
+        first = doc["contrasts"][0]
+        first.pop("condition")
+        first.update(conditions={"flat_v1": 1, "flat_v0": -1}, status="confirmatory",
+                     alternative="less", gates="confirmatory")
+    edit_yaml(protocol_dir / "claims" / "ci_static.yaml", change)
+    return protocol.load("ci", protocol_dir)
+
+
+def test_condition_weighted_contrast_states_its_test_and_bound(protocol_dir):
+    row = design.check(_condition_weighted_ci(protocol_dir, sessions=6))[0]
+    assert row["test"] == "wilcoxon-session-tuples"
+    assert row["p_min"] == 2.0 ** -6 and row["reachable"]
+
+
+def test_condition_weighted_contrast_with_too_few_sessions_is_refused(protocol_dir):
+    with pytest.raises(ProtocolError, match=r"\(wilcoxon-session-tuples\): S = 4"):
+        design.check(_condition_weighted_ci(protocol_dir, sessions=4))

@@ -57,3 +57,25 @@ def test_factorial_interaction_is_the_papers_weighted_contrast():
         "descriptive", "post_touchdown_ok", "two-sided")
     claim = next(c for c in claims.paper_claims(proto) if c["id"] == "factorial_35_16")
     assert claim["contrasts"] == ["fx_ok_interaction"]
+
+
+def test_valley_contrasts_are_the_condition_weighted_reading_of_the_paper():
+    """Paper Sec. V-C, Fig. 4 (weights: our reading, protocol/claims/speed_ladder_valley.yaml):
+    global = mean(11.5, 12) - mean(10, 13), local = 12 - 11.5 of preset - natural landing
+    pitch, one-sided (valley below), confirmatory; Holm bound 2 x 2^-10 over 10 tuples."""
+    proto = protocol.load("full", REPO / "protocol")
+    specs = {s["id"]: s for s in proto.contrasts("speed_ladder_35")}
+    assert specs["sl_valley_global"]["conditions"] == {"a35_v11_5": 0.5, "a35_v12": 0.5,
+                                                       "a35_v10": -0.5, "a35_v13": -0.5}
+    assert specs["sl_valley_local"]["conditions"] == {"a35_v12": 1, "a35_v11_5": -1}
+    for cid in ("sl_valley_global", "sl_valley_local"):
+        spec = specs[cid]
+        assert (spec["arm_a"], spec["arm_b"], spec["endpoint"], spec["alternative"],
+                spec["status"]) == ("preset", "natural", "first_contact_pitch_rad", "less",
+                                    "confirmatory")
+    rows = {r["contrast"]: r for r in design.design_rows(proto)}
+    assert rows["sl_valley_global"]["test"] == "wilcoxon-session-tuples"
+    assert rows["sl_valley_global"]["holm_bound"] == 2 / 2**10
+    claim = next(c for c in claims.paper_claims(proto) if c["id"] == "speed_ladder_valley")
+    assert claim["contrasts"] == ["sl_valley_global", "sl_valley_local"]
+    assert claim["expected_sign"] == -1

@@ -223,3 +223,55 @@ def test_vehicle_override_is_checked_against_the_vehicle_schema(protocol_dir):
     _edit_study(protocol_dir, lambda d: d.update(vehicle_overrides={"mass": {"scale": "big"}}))
     err = _refused(protocol_dir)
     assert err.field == "vehicle_overrides" and "mass.scale" in err.detail
+
+
+def _two_conditions(protocol_dir):
+    edit_yaml(protocol_dir / "studies" / "ci_static.yaml",
+              lambda d: d["conditions"].append({"id": "flat_v1", "terrain": "flat",
+                                                "entry_speed_mps": 1.0}))
+
+
+def _across(conditions, **extra):
+    """Turn ci_static's contrast into a condition-weighted one (condition dropped)."""
+    def change(contrast):
+        contrast.pop("condition")
+        contrast.update(conditions=conditions, **extra)
+    return change
+
+
+@pytest.mark.parametrize(("change", "field", "rule", "detail"), [
+    (lambda c: c.update(conditions={"flat_v0": 1, "flat_v1": -1}),
+     "contrasts[0].conditions", "schema rule 'not'", "either condition or conditions"),
+    (_across({"flat_v0": 1, "flat_v1": -1}, weights={"nose_up": 1, "neutral": -1}),
+     "contrasts[0].weights", "schema rule 'not'", "takes arm_a and arm_b, not weights"),
+    (_across({"flat_v0": 1, "flat_v9": -1}),
+     "contrasts[0].conditions.flat_v9", "unknown condition",
+     "'flat_v9' is not a condition of study 'ci_static'"),
+    (_across({"flat_v0": 1, "flat_v1": -0.5}),
+     "contrasts[0].conditions", "weights must sum to zero", "sum is 0.5"),
+    (_across({"flat_v0": 1}),
+     "contrasts[0].conditions", "schema rule 'minProperties'", "does not have enough"),
+    (_across({"flat_v0": 1, "flat_v1": 0}),
+     "contrasts[0].conditions.flat_v1", "schema rule 'not'", "nonzero; leave the condition out"),
+    (_across({"flat_v0": 1, "flat_v1": -1}, arm_b="dart"),
+     "contrasts[0].arm_b", "unknown arm", "'dart' is not an arm of study 'ci_static'"),
+], ids=["both", "with_weights", "unknown_condition", "sum", "one_condition", "zero",
+        "unknown_arm"])
+def test_bad_condition_weighted_contrast_names_the_field(protocol_dir, change, field, rule,
+                                                         detail):
+    _two_conditions(protocol_dir)
+    edit_yaml(protocol_dir / "claims" / "ci_static.yaml",
+              lambda d: change(d["contrasts"][0]))
+    err = _refused(protocol_dir)
+    assert err.file.endswith("claims/ci_static.yaml")
+    assert (err.field, err.rule) == (field, rule)
+    assert detail in err.detail
+
+
+def test_condition_weighted_contrast_reaches_the_spec(protocol_dir):
+    _two_conditions(protocol_dir)
+    edit_yaml(protocol_dir / "claims" / "ci_static.yaml",
+              lambda d: _across({"flat_v1": 0.5, "flat_v0": -0.5})(d["contrasts"][0]))
+    (spec,) = protocol.load("ci", protocol_dir).contrasts("ci_static")
+    assert spec["conditions"] == {"flat_v1": 0.5, "flat_v0": -0.5} and "condition" not in spec
+    assert (spec["arm_a"], spec["arm_b"]) == ("nose_up", "neutral")

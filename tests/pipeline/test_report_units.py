@@ -75,6 +75,32 @@ def test_contrast_rows_show_the_weighted_sum_and_k_n_per_arm():
     assert "| mix |" in markdown.table(view.reset_index())
 
 
+def test_contrast_rows_show_a_condition_weighted_row_as_its_formula():
+    """Two conditions c (sessions 1, 1, 2, 2: a - b = 1, 1, 1, 0) and e (all 0): the
+    condition-weighted row [c] - [e] of (a - b) has effect 0.75 - 0, the tuple test, no
+    k/n per arm and both conditions in the condition column."""
+    runs = _runs([1, 1, 1, 0], [0, 0, 0, 0])
+    runs = pd.concat([runs, _runs([0, 0, 0, 0], [0, 0, 0, 0]).assign(condition="e")],
+                     ignore_index=True)
+    spec = {"id": "across", "family": "f", "status": "descriptive",
+            "conditions": {"c": 1, "e": -1}, "arm_a": "a", "arm_b": "b", "endpoint": "ok",
+            "alternative": "two-sided", "gates": DESCRIPTIVE_GATES}
+    effects = contrast_table(runs, [spec], n_resamples=50).assign(study="s")
+    view = contrasts.contrast_rows(effects).set_index("id")
+    assert view.loc["across", "contrast"] == "[c] - [e] of (a - b)"
+    assert view.loc["across", "condition"] == "c, e"
+    assert view.loc["across", "test"] == "wilcoxon-session-tuples"
+    assert view.loc["across", "k/n"] == "" and view.loc["across", "Wilson A"] == ""
+    assert view.loc["across", "effect"] == pytest.approx(0.75)
+    row = effects.iloc[0].to_dict()
+    assert claims.describe_row(row).startswith(
+        "across (descriptive, [c] - [e] of (a - b)): effect +0.75 [")
+    assert contrasts.contrast_text({"arms": ["p", "n"], "weights": [1.0, -1.0],
+                                    "conditions": ["v11_5", "v12", "v10", "v13"],
+                                    "condition_weights": [0.5, 0.5, -0.5, -0.5]}) == (
+        "0.5*[v11_5] + 0.5*[v12] - 0.5*[v10] - 0.5*[v13] of (p - n)")
+
+
 def test_arm_counts_are_empty_for_a_continuous_endpoint_or_no_pairs():
     row = {"binary": False, "n_pairs": 4, "arms": ["a", "b"], "k_by_arm": []}
     assert contrasts.arm_counts(row) == ""

@@ -122,3 +122,65 @@ def test_weights_contrast_round_trip_through_the_effects_cli(protocol_dir, tmp_p
     assert claims.describe_row(row).startswith(
         "ci_ok_interaction (descriptive, preset - nose_down - torque + natural): "
         "preset 7/8, nose_down 2/8, torque 1/8, natural 1/8; effect +0.625")
+
+
+# per condition and session (pairs 1, 2): preset-minus-natural takeoff pitch
+LADDER_D = {"a20_r1_v8": {1: [0.3, 0.1], 2: [0.2, 0.2], 3: [0.4, 0.0], 4: [0.1, 0.1]},
+            "a20_r1_v9": {1: [0.0, 0.0], 2: [0.1, 0.3], 3: [0.1, 0.1], 4: [-0.1, 0.1]}}
+
+
+def _ladder_runs() -> pd.DataFrame:
+    rows = []
+    for condition, sessions in LADDER_D.items():
+        for session, ds in sessions.items():
+            for pair, d in enumerate(ds, start=1):
+                for arm, y in (("preset", d), ("natural", 0.0)):
+                    rows.append({"condition": condition, "session": session, "pair": pair,
+                                 "arm": arm, "takeoff_pitch_rad": y, "timebase_ok": True,
+                                 "complete": True, "window_complete": True,
+                                 "wheel_over_221_2": False, "entry_speed_mps": 8.0})
+    return pd.DataFrame(rows)
+
+
+def test_condition_weighted_contrast_round_trip_through_the_effects_cli(protocol_dir,
+                                                                       tmp_path):
+    """A condition-weighted contrast in a claims file (temp copy, frozen there) gives the
+    effects row of a hand computation through ``python -m pipeline effects``, Parquet and
+    the report rows."""
+    from pipeline.__main__ import main
+    from pipeline.report import claims, contrasts
+
+    def two_speeds(study):
+        study.update(sessions=4, pairs_per_session=2)
+        study["conditions"].append({**study["conditions"][0], "id": "a20_r1_v9",
+                                    "entry_speed_mps": 9.0})
+
+    edit_yaml(protocol_dir / "studies" / "ci_jump.yaml", two_speeds)
+    edit_yaml(protocol_dir / "claims" / "ci_jump.yaml", lambda d: d.update(contrasts=[{
+        "id": "ci_speed_contrast", "status": "descriptive",
+        "conditions": {"a20_r1_v9": 1, "a20_r1_v8": -1}, "arm_a": "preset",
+        "arm_b": "natural", "endpoint": "takeoff_pitch_rad", "alternative": "less",
+        "gates": "descriptive"}]))
+    freeze.freeze(protocol_dir, profiles=["ci"])
+    proto = protocol.load("ci", protocol_dir)
+    runs, out = tmp_path / "runs.parquet", tmp_path / "effects.parquet"
+    provenance.write_table(_ladder_runs(), runs, {"protocol_sha256": proto.sha256})
+    assert main(["--protocol-dir", str(protocol_dir), "effects", "--profile", "ci",
+                 "--study", "ci_jump", "--runs", str(runs), "--out", str(out)]) == 0
+    (row,) = pq.read_table(out).to_pandas().assign(study="ci_jump").to_dict("records")
+    # session means v8: 0.2, 0.2, 0.2, 0.1 (theta 0.175); v9: 0, 0.2, 0.1, 0 (0.075);
+    # tuples v9 - v8: -0.2, 0, -0.1, -0.1 -> zero dropped, ranks of 0.2, 0.1, 0.1: 3, 1.5,
+    # 1.5, all negative: exact conditional W+ = 0 has probability 1/8
+    assert row["condition"] is None and list(row["conditions"]) == ["a20_r1_v9", "a20_r1_v8"]
+    assert list(row["condition_weights"]) == [1.0, -1.0]
+    assert list(row["condition_effects"]) == pytest.approx([0.075, 0.175])
+    assert list(row["session_effects"]) == pytest.approx([-0.2, 0.0, -0.1, -0.1])
+    assert row["effect"] == pytest.approx(-0.1) and row["test"] == "wilcoxon-session-tuples"
+    assert row["p_raw"] == pytest.approx(0.125) and row["p_holm"] == pytest.approx(0.125)
+    assert row["n_pairs"] == 16 and row["gates_pass"]
+    view = contrasts.contrast_rows(pd.DataFrame([row])).iloc[0]
+    assert view["contrast"] == "[a20_r1_v9] - [a20_r1_v8] of (preset - natural)"
+    assert view["condition"] == "a20_r1_v9, a20_r1_v8"
+    assert claims.describe_row(row).startswith(
+        "ci_speed_contrast (descriptive, [a20_r1_v9] - [a20_r1_v8] of (preset - natural)): "
+        "effect -5.73 deg")

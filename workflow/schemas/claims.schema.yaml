@@ -11,6 +11,20 @@ $defs:
   not_both:
     not: {}
     description: a contrast gives either arm_a and arm_b or weights, not both
+  one_or_many:
+    not: {}
+    description: a contrast gives either condition or conditions, not both
+  arms_across:
+    not: {}
+    description: a condition-weighted contrast takes arm_a and arm_b, not weights
+  arm_weight:
+    type: number
+    not: {const: 0}
+    description: a weight must be nonzero; leave the arm out
+  condition_weight:
+    type: number
+    not: {const: 0}
+    description: a weight must be nonzero; leave the condition out
 properties:
   family: {$ref: "#/$defs/id", description: equals the file name}
   description: {type: string, minLength: 1}
@@ -21,16 +35,23 @@ properties:
     items:
       type: object
       additionalProperties: false
-      required: [id, status, condition, endpoint, alternative, gates]
+      required: [id, status, endpoint, alternative, gates]
       description: >
-        The arms are either arm_a and arm_b (effect arm_a - arm_b) or weights (effect
-        sum of w * arm over the arms of one pair), never both; pipeline/semantics.py
-        checks that the arms are arms of the study and that the weights sum to zero.
+        Three kinds. At one condition: arm_a and arm_b (effect arm_a - arm_b) or weights
+        (effect sum of w * arm over the arms of one pair). Across conditions: conditions
+        (condition -> weight) with arm_a and arm_b (effect sum of w_c * (arm_a - arm_b)
+        effect of condition c). pipeline/semantics.py checks that the arms and conditions
+        are those of the study and that the weights sum to zero.
       oneOf:
-        - required: [arm_a, arm_b]
-          properties: {weights: {$ref: "#/$defs/not_both"}}
-        - required: [weights]
-          properties: {arm_a: {$ref: "#/$defs/not_both"}, arm_b: {$ref: "#/$defs/not_both"}}
+        - required: [condition, arm_a, arm_b]
+          properties: {weights: {$ref: "#/$defs/not_both"},
+                       conditions: {$ref: "#/$defs/one_or_many"}}
+        - required: [condition, weights]
+          properties: {arm_a: {$ref: "#/$defs/not_both"}, arm_b: {$ref: "#/$defs/not_both"},
+                       conditions: {$ref: "#/$defs/one_or_many"}}
+        - required: [conditions, arm_a, arm_b]
+          properties: {condition: {$ref: "#/$defs/one_or_many"},
+                       weights: {$ref: "#/$defs/arms_across"}}
       properties:
         id: {$ref: "#/$defs/id"}
         status: {enum: [confirmatory, descriptive]}
@@ -42,10 +63,15 @@ properties:
           type: object
           minProperties: 2
           propertyNames: {$ref: "#/$defs/id"}
-          additionalProperties:
-            type: number
-            not: {const: 0}
-            description: a weight must be nonzero; leave the arm out
+          additionalProperties: {$ref: "#/$defs/arm_weight"}
+        conditions:
+          description: >
+            condition id -> nonzero coefficient (a contrast across conditions of the study,
+            summing to zero); the effect is sum of w_c * (arm_a - arm_b effect at c)
+          type: object
+          minProperties: 2
+          propertyNames: {$ref: "#/$defs/id"}
+          additionalProperties: {$ref: "#/$defs/condition_weight"}
         endpoint:
           description: a run-table column (docs/interfaces.md section 4)
           enum: [liftoff, first_contact_ok, post_touchdown_ok, window_complete, tumble,

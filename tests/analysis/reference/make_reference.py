@@ -10,7 +10,10 @@ Every number is produced by an implementation independent of ``analysis``:
 - Holm: ``statsmodels.stats.multitest.multipletests(method="holm")``;
 - Wilson: ``statsmodels.stats.proportion.proportion_confint(method="wilson")``;
 - Wilcoxon: ``scipy.stats.wilcoxon(method="exact")`` (no ties); sign test:
-  ``scipy.stats.binomtest``.
+  ``scipy.stats.binomtest``;
+- condition-weighted contrasts (analysis.across): per-condition session means and the
+  session-tuple values D_j = Σ_c w_c d̄_{c,j} by explicit loops here, the estimate
+  Σ_c w_c mean_j d̄_{c,j}, and ``scipy.stats.wilcoxon(D, method="exact")``.
 
 Run from the repository root:  .venv/bin/python tests/analysis/reference/make_reference.py
 """
@@ -102,6 +105,29 @@ def main():
             k = int(np.sum(d > 0))
             ref["sign_test"].append({"d": d.tolist(), "alternative": alt, "p": float(
                 stats.binomtest(k, n_, 0.5, alternative=alt).pvalue)})
+
+    ref["across"] = []
+    designs = (({"v10": -0.5, "v11_5": 0.5, "v12": 0.5, "v13": -0.5},
+                {"v10": 13.2, "v11_5": -1.35, "v12": -3.0, "v13": 13.25}),
+               ({"v12": 1.0, "v11_5": -1.0}, {"v11_5": -1.35, "v12": -3.0}),
+               ({"v12": 1.0, "v11_5": -1.0}, {"v11_5": 0.0, "v12": 0.0}))
+    for weights, mu in designs:
+        for sessions, pairs in ((10, 3), (6, 2)):
+            samples = {}
+            for c in weights:
+                shift = rng.normal(0.0, 1.0, sessions)
+                samples[c] = [[float(mu[c] + shift[s] + rng.normal(0.0, 1.0))
+                               for _ in range(pairs)] for s in range(sessions)]
+            means = {c: [sum(v) / len(v) for v in samples[c]] for c in weights}
+            tuples = [sum(w * means[c][j] for c, w in weights.items())
+                      for j in range(sessions)]
+            effect = sum(w * sum(means[c]) / sessions for c, w in weights.items())
+            for alt in ("less", "greater", "two-sided"):
+                ref["across"].append({
+                    "weights": weights, "samples": samples, "alternative": alt,
+                    "tuples": tuples, "effect": effect,
+                    "p": float(stats.wilcoxon(tuples, alternative=alt,
+                                              method="exact").pvalue)})
 
     OUT.write_text(json.dumps(ref, indent=1) + "\n")
     print(f"wrote {OUT}")
