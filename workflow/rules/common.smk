@@ -137,6 +137,7 @@ REPORT_TABLE_KINDS = (
     ("stage2", "Boundary location", "Sec. V"),
     ("selector_calibration_", "Selector decisions", "-"),
     ("selector_", "Selector decisions", "-"),
+    ("perturbation_", "Selector perturbation audit", "Sec. V"),
 )
 
 
