@@ -21,6 +21,7 @@ import numpy as np
 import pandas as pd
 
 from pipeline.report.document import Heading, Text
+from sim.control.selector import WHEELS
 
 #: decision-record columns every summary row reads (docs/selector.md §4)
 RECORD = ("run_id", "variant", "branch", "action", "reason")
@@ -28,8 +29,6 @@ RECORD = ("run_id", "variant", "branch", "action", "reason")
 #: state in the interval set F_int, exact-pair certified, zero-width LP feasible
 REALIZED_OUTCOMES = ("realized_interval_feasible", "realized_exact_certified",
                      "realized_exact_lp_feasible")
-#: wheel order of the takeoff state (sim.control.baseline.WHEELS)
-WHEELS = ("fl", "fr", "rl", "rr")
 #: per request and wheel: the nominal takeoff spin of the chosen action (the predicted
 #: wheel plus the CalMap mean-wheel shift) and the measured one
 NOMINAL_WHEEL, REALIZED_WHEEL = "chosen_wheel_speed_radps_{}", "realized_wheel_speed_radps_{}"
@@ -125,11 +124,11 @@ def wheel_spin_text(audit: WheelSpinAudit) -> str:
                 f"the per-wheel columns `{NOMINAL_WHEEL.format('<c>')}` and "
                 f"`{REALIZED_WHEEL.format('<c>')}` (c = {', '.join(WHEELS)}): "
                 + ", ".join(f"`{c}`" for c in audit.missing)
-                + ". The selector's audit record holds the wheel mean only "
-                  "(`chosen_wheel_mean_radps`, `realized_wheel_mean_radps`), and a "
-                  f"difference of means is not the per-wheel error; {PAPER_WHEEL_SPIN}.")
+                + " (decisions recorded before the selector's audit record had per-wheel "
+                  f"spins); {PAPER_WHEEL_SPIN}.")
     if not audit.values:
-        return f"{head}: no request has every nominal and realized wheel; {PAPER_WHEEL_SPIN}."
+        return (f"{head}: no request has every nominal and realized wheel (no liftoff, or "
+                f"a forced preset outside CalMap support); {PAPER_WHEEL_SPIN}.")
     return (f"{head}: over {audit.requests} request(s) x 4 wheels, median "
             f"{audit.median_radps:.4g} rad/s, maximum {audit.max_radps:.4g} rad/s; "
             f"{PAPER_WHEEL_SPIN}.")

@@ -27,9 +27,8 @@ import numpy as np
 import pandas as pd
 
 from sim.control.calmap import NEUTRAL, POINT_KEYS
-from sim.control.selector import TakeoffState
+from sim.control.selector import WHEELS, TakeoffState
 
-WHEELS = ("fl", "fr", "rl", "rr")
 VALUE_SOURCES = {
     "theta0_rad": "takeoff_pitch_rad",
     "omega0_radps": "takeoff_pitch_rate_radps",

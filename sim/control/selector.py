@@ -65,12 +65,14 @@ SCREEN_CREDIT = {"joint": (True, True), "state_only": (True, False), "budget_onl
 CORNERS = ("mm", "mp", "pm", "pp")
 """Corner labels: first letter angle (m = α̂ − δα, p = α̂ + δα), second letter speed."""
 POINTS = ("nominal", *CORNERS)
+WHEELS = ("fl", "fr", "rl", "rr")
+"""Wheel order of a takeoff state's ``wheel_speeds``."""
 
 
 @dataclass(frozen=True)
 class TakeoffState:
     """A takeoff state x₀ with what its audit needs (SPEC §3, §5): pitch ``theta0`` (rad),
-    pitch rate ``omega0`` (rad/s), per-wheel spins ``wheel_speeds`` (rad/s, fl fr rl rr,
+    pitch rate ``omega0`` (rad/s), per-wheel spins ``wheel_speeds`` (rad/s, ``WHEELS``,
     forward roll positive), the flight time ``flight_time`` (s; the baseline estimate of
     the local condition) and the landing-surface pitch ``theta_surf`` (rad)."""
 
@@ -193,12 +195,17 @@ class StateAudit:
     exact_lp: IntervalResult
 
     def record(self, prefix: str) -> dict:
-        """Flat columns ``<prefix>_...`` (see :func:`audit_columns`)."""
+        """Flat columns ``<prefix>_...`` (see :func:`audit_columns`). The per-wheel spins
+        are those the audit used: for a chosen action the predicted natural wheel plus the
+        calibrated mean-wheel shift (paper Sec. III-A), for the realized audit the measured
+        takeoff spins, so the two give the paper's wheel-spin audit (Sec. V, Table I)."""
         return {
             f"{prefix}_theta0_rad": self.state.theta0,
             f"{prefix}_omega0_radps": self.state.omega0,
             f"{prefix}_wheel_mean_radps": sum(self.state.wheel_speeds)
             / len(self.state.wheel_speeds),
+            **{f"{prefix}_wheel_speed_radps_{c}": w
+               for c, w in zip(WHEELS, self.state.wheel_speeds, strict=True)},
             f"{prefix}_b_up_radps": self.budgets.b_up,
             f"{prefix}_b_down_radps": self.budgets.b_down,
             f"{prefix}_interval_feasible": self.interval.feasible,
@@ -211,7 +218,8 @@ class StateAudit:
 
 def audit_columns(prefix: str) -> tuple[str, ...]:
     """Column names of :meth:`StateAudit.record` for ``prefix``."""
-    names = ("theta0_rad", "omega0_radps", "wheel_mean_radps", "b_up_radps", "b_down_radps",
+    names = ("theta0_rad", "omega0_radps", "wheel_mean_radps",
+             *(f"wheel_speed_radps_{c}" for c in WHEELS), "b_up_radps", "b_down_radps",
              "interval_feasible", "interval_excess", "exact_certified", "exact_reason",
              "exact_lp_feasible")
     return tuple(f"{prefix}_{n}" for n in names)

@@ -17,6 +17,7 @@ from sim.control.selector import (
     SelectorRequest,
     TakeoffState,
     audit_columns,
+    audit_state,
     decision_columns,
     evaluation_points,
     normal_margin,
@@ -256,3 +257,8 @@ def test_realized_audit_uses_measured_per_wheel_spins():
     assert tuple(rec) == audit_columns("realized")
     assert rec["realized_interval_feasible"] == audit.interval.feasible
     assert rec["realized_exact_certified"] == audit.exact.certified
+    # the per-wheel spins the audit used (paper Table I wheel-spin audit)
+    assert [rec[f"realized_wheel_speed_radps_{c}"] for c in ("fl", "fr", "rl", "rr")] == \
+        [60.0, 60.0, 140.0, 10.0]
+    shifted = audit_state(measured.shifted(0.0, 0.0, 5.0), params).record("chosen")
+    assert shifted["chosen_wheel_speed_radps_rl"] == 145.0
