@@ -114,8 +114,14 @@ claims:
   - id: selector_execution
     section: Sec. V-C, Table I
     claim: the selector passes through, refuses and prepares as specified
-    paper: 30/30 decisions; 30/30 stopped (median margin 7.3 m); prepare 28/30 vs reference 0/115; lead 2.0 vs 0.8 s 28/30 vs 21/30
+    paper: 30/30 decisions; 30/30 stopped (median margin 7.3 m); prepare 28/30 vs reference 0/115
     contrasts: []
+  - id: selector_lead_time
+    section: Sec. V-C, Table I (selector timing)
+    claim: a 2.0 s latch lead lets the preset finish before the fillet more often than 0.8 s
+    paper: prepare success 28/30 (lead 2.0 s) vs 21/30 (lead 0.8 s)
+    contrasts: [ld_prepared_lead_2_0_vs_0_8]
+    expected_sign: 1
   - id: washboard
     section: Sec. V-C
     claim: DART, selector fallback and forced preset on the washboard run-up

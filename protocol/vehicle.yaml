@@ -99,6 +99,7 @@ controller_defaults:          # defaults for a run spec's controller.params (SPE
   preset_u: [1.0, 1.0, -1.0, -1.0]   # nose-up preset, corners fl fr rl rr
   preset_scale: 1.0                  # screening: 0.5 / 0.75 / 1.0
   t_lead_s: 0.35
+  t_act_s: null                      # latch lead time (s) of this arm; null: approach.t_act_s
   t_pulse_s: 0.12
   gamma_release: 0.5
   torque_split_front: 0.25           # torque bias: front share of drive torque on the ramp

@@ -305,6 +305,8 @@ def _params(raw: Mapping, action: str, speed_gate: bool, defaults: Mapping,
     p["preset_u"] = _command(p["preset_u"], f"{where}.preset_u")
     p["preset_scale"] = _num(p["preset_scale"], f"{where}.preset_scale", lo=0.0, hi=1.0)
     p["t_lead_s"] = _num(p["t_lead_s"], f"{where}.t_lead_s", lo=0.0)
+    if p["t_act_s"] is not None:
+        p["t_act_s"] = _num(p["t_act_s"], f"{where}.t_act_s", lo=0.0, lo_open=True)
     p["t_pulse_s"] = _num(p["t_pulse_s"], f"{where}.t_pulse_s", lo=0.0, lo_open=True)
     p["gamma_release"] = _num(p["gamma_release"], f"{where}.gamma_release", lo=0.0, hi=1.0)
     p["torque_split_front"] = _num(p["torque_split_front"], f"{where}.torque_split_front",

@@ -47,3 +47,17 @@ def test_reshape_slows_takeoff(run_cached):
     assert shaped["gate_decision"] == "reshape" and shaped["gate_target_mps"] == 13.0
     assert shaped["takeoff_v_mps"] < plain["takeoff_v_mps"] - 1.0
     assert shaped["complete"]
+
+
+def test_an_arms_lead_time_sets_its_latch_distance(run_cached):
+    """controller.params.t_act_s (paper Sec. III-C, the selector-timing study): a 0.8 s lead
+    at 13 m/s latches at the braking bound v²/(2·6) + 2 = 16.1 m instead of v·2.0 = 26 m,
+    so the preset finishes later on the way to the lip."""
+    lead = {"action": "static", "airborne": "none"}
+    short = run_cached(jump_spec(action="static", controller={**lead,
+                                                              "params": {"t_act_s": 0.8}}))
+    default = run_cached(jump_spec(action="static")).events
+    assert default["d_latch_m"] == pytest.approx(26.0, abs=0.2)
+    assert short.events["d_latch_m"] == pytest.approx(13.0**2 / 12.0 + 2.0, abs=0.3)
+    assert short.events["latch_x_m"] > default["latch_x_m"] + 9.0
+    assert short.events["preset_done_t_s"] > default["preset_done_t_s"]

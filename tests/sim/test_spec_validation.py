@@ -26,6 +26,7 @@ CASES = [
     ("controller.params.airborne_u", [0.0, 2.0, 0.0, 0.0],
      "controller.params.airborne_u[1]"),
     ("controller.params.gamma_release", 1.5, "controller.params.gamma_release"),
+    ("controller.params.t_act_s", 0.0, "controller.params.t_act_s"),
     ("controller.params.not_a_param", 1.0, "controller.params.not_a_param"),
     ("controller.speed_gate", True, "controller.params.gate_table"),
     ("terrain.rise_m", -3.0, "terrain.rise_m"),

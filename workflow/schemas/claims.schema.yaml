@@ -81,6 +81,7 @@ properties:
                  takeoff_wheel_speed_radps_fr, takeoff_wheel_speed_radps_rl,
                  takeoff_wheel_speed_radps_rr, peak_decel_g, peak_decel_cfc10_g,
                  max_abs_wheel_speed_radps, liftoff_window_s, max_abs_roll_post_rad,
+                 preset_done_before_fillet,
                  entry_speed_mps]
         alternative: {enum: [two-sided, greater, less]}
         gates:

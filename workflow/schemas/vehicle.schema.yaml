@@ -165,13 +165,18 @@ properties:
   controller_defaults:
     type: object
     additionalProperties: false
-    required: [preset_u, preset_scale, t_lead_s, t_pulse_s, gamma_release,
+    required: [preset_u, preset_scale, t_lead_s, t_act_s, t_pulse_s, gamma_release,
                torque_split_front, throttle_cut_m, airborne_u, dart_gain_nm_per_radps,
                dart_t_min_s, gate_table]
     properties:
       preset_u: {$ref: "#/$defs/corners"}
       preset_scale: {type: number, minimum: 0, maximum: 1}
       t_lead_s: {$ref: "#/$defs/nonneg"}
+      t_act_s:
+        description: >
+          latch lead time of an arm (paper Sec. III-C, d_latch = max(v t_act, ...));
+          null uses approach.t_act_s, a number lets two arms of one pair differ in lead
+        oneOf: [{type: "null"}, {$ref: "#/$defs/pos"}]
       t_pulse_s: {$ref: "#/$defs/pos"}
       gamma_release: {type: number, minimum: 0, maximum: 1}
       torque_split_front: {type: number, minimum: 0, maximum: 1}
