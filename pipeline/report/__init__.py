@@ -10,6 +10,7 @@ the profile (the report is generated, never hand-edited). Modules, one job each:
 - :mod:`~pipeline.report.integrity`: run counts, exclusions and deviations (SPEC §8, §10);
 - :mod:`~pipeline.report.static`: the static-authority summary (paper Table I);
 - :mod:`~pipeline.report.ablation`: the physics-option ablation summary (issue 7);
+- :mod:`~pipeline.report.ballistic`: the ballistic estimate of the preset shift (paper Sec. V);
 - :mod:`~pipeline.report.decisions`: the selector-decisions summary (docs/selector.md §4);
 - :mod:`~pipeline.report.figure_data`: what each figure plots, as pure functions;
 - :mod:`~pipeline.report.figures`: the figure registry and drawing (paper Figs. 3-6);

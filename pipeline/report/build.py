@@ -2,10 +2,10 @@
 
 Order: provenance (protocol hash, freeze, code version, packages), deviations, excluded
 and incomplete records, design check, the paper-claims table, the contrast table, the
-static-authority summary (Table I analogue), the physics-option ablation, the boundary
-scans, the selector decisions, the selector perturbation audits, the figures (or why each
-is skipped), the replays (side-view frame strips of re-simulated runs), and the Parquet
-files read.
+static-authority summary (Table I analogue), the physics-option ablation, the ballistic
+estimate, the boundary scans, the selector decisions, the selector perturbation audits,
+the figures (or why each is skipped), the replays (side-view frame strips of re-simulated
+runs), and the Parquet files read.
 """
 
 from importlib import metadata
@@ -16,6 +16,7 @@ import pandas as pd
 from pipeline import boundary, design, freeze, layout, provenance
 from pipeline import located as located_mod
 from pipeline.report import ablation as ablation_mod
+from pipeline.report import ballistic as ballistic_mod
 from pipeline.report import claims, contrasts, figures, html, inputs, integrity, latex, markdown
 from pipeline.report import decisions as decisions_mod
 from pipeline.report import perturbation as perturbation_mod
@@ -216,6 +217,7 @@ def document(protocol, out: Path) -> list[Block]:
                    table(frame, f"static_authority_{study_id}",
                          f"Settled ride height and pitch per arm versus neutral, {study_id}")]
     blocks += ablation_mod.section(protocol, studies, table)
+    blocks += ballistic_mod.section(protocol, studies, table)
     scans = inputs.load_boundary(protocol)
     blocks += boundary_blocks(protocol, scans, table)
     selector = inputs.load_decisions(protocol)

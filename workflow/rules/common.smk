@@ -133,6 +133,7 @@ REPORT_TABLE_KINDS = (
     ("deviations", "Records and provenance", "-"),
     ("static_authority_", "Static authority", "Table I"),
     ("ablation", "Physics-option ablation", "-"),
+    ("ballistic", "Ballistic estimate", "Sec. V"),
     ("boundary_", "Boundary location", "Sec. V"),
     ("stage2", "Boundary location", "Sec. V"),
     ("selector_calibration_", "Selector decisions", "-"),
