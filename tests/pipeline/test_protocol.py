@@ -150,6 +150,11 @@ def _weighted(weights, **extra):
 ], ids=["both", "weights_and_arm_a", "unknown_arm", "sum", "one_arm", "zero", "bool",
         "arm_b_missing"])
 def test_bad_weights_contrast_names_the_field(protocol_dir, change, field, rule, detail):
+    _assert_contrast_refused(protocol_dir, change, field, rule, detail)
+
+
+def _assert_contrast_refused(protocol_dir, change, field, rule, detail):
+    """``change`` the first contrast of claims/ci_static.yaml; the load names the field."""
     edit_yaml(protocol_dir / "claims" / "ci_static.yaml",
               lambda d: change(d["contrasts"][0]))
     err = _refused(protocol_dir)
@@ -260,12 +265,7 @@ def _across(conditions, **extra):
 def test_bad_condition_weighted_contrast_names_the_field(protocol_dir, change, field, rule,
                                                          detail):
     _two_conditions(protocol_dir)
-    edit_yaml(protocol_dir / "claims" / "ci_static.yaml",
-              lambda d: change(d["contrasts"][0]))
-    err = _refused(protocol_dir)
-    assert err.file.endswith("claims/ci_static.yaml")
-    assert (err.field, err.rule) == (field, rule)
-    assert detail in err.detail
+    _assert_contrast_refused(protocol_dir, change, field, rule, detail)
 
 
 def test_condition_weighted_contrast_reaches_the_spec(protocol_dir):
