@@ -18,7 +18,11 @@ $(STAMP): requirements.lock
 	$(BIN)/pip check
 	touch $(STAMP)
 
+# Two invocations: the first locks stage 1 of boundary location (protocol/stage2.lock)
+# when a located condition waits for it, the second builds the rest (a no-op if done).
 run: $(STAMP)
+	$(BIN)/snakemake --workflow-profile workflow/profiles/$(PROFILE) --cores $(CORES) \
+	  --config protocol_profile=$(PROTOCOL)
 	$(BIN)/snakemake --workflow-profile workflow/profiles/$(PROFILE) --cores $(CORES) \
 	  --config protocol_profile=$(PROTOCOL)
 

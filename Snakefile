@@ -50,10 +50,20 @@ localrules:
     report,
 
 
+PENDING_SOURCES = pending_sources()
+
+
+onsuccess:
+    if PENDING_SOURCES:
+        print("stage 1 of boundary location locked in protocol/stage2.lock; run again to "
+              "build stage 2 and the report (make run does)")
+
+
 rule all:
     default_target: True
     localrule: True
     input:
+        expand(layout.STUDY_BOUNDARY, study=PENDING_SOURCES) if PENDING_SOURCES else [
         layout.REPORT,
         layout.REPORT_HTML,
         expand(layout.CALIBRATION_TABLE, study=PROTOCOL.calibration_studies,
@@ -61,3 +71,4 @@ rule all:
         expand(layout.STUDY_DECISIONS, study=PROTOCOL.selector_studies),
         expand(layout.STUDY_PERTURBATION, study=PROTOCOL.perturbation_studies),
         expand(layout.STUDY_BOUNDARY, study=PROTOCOL.boundary_studies),
+        ],

@@ -9,8 +9,8 @@ chose, as fixed in ``protocol/stage2.lock`` under ``<profile>/<boundary study>``
 - ``resolved``: the lock entry chose a condition; the located condition runs there;
 - ``none``: the rule found no eligible point (a legitimate stage-1 outcome); the condition
   is dropped and its contrasts are reported as not run, with the lock's reason;
-- ``pending``: stage 1 is not locked yet; the workflow waits for it (the boundary step is
-  a Snakemake checkpoint) and nothing may analyse the condition before.
+- ``pending``: stage 1 is not locked yet; the invocation builds stage 1 only and the next
+  one stage 2 (`make run` runs two), and nothing may analyse the condition before.
 
 The protocol hash stays over the protocol files and seeds over the condition *id*, so the
 stage-1 outcome cannot steer seeds. A lock entry written under another protocol hash is

@@ -59,12 +59,14 @@ def _edit_site_fields(config: Path) -> None:
 
 
 def _snakemake(workdir: Path, args: list[str]) -> None:
+    """Two invocations, as `make run`: stage 1 of boundary location, then the rest."""
     env = {**os.environ, "PYTHONDONTWRITEBYTECODE": "1",
            "PATH": f"{Path(sys.executable).parent}{os.pathsep}{os.environ['PATH']}"}
-    done = subprocess.run(["timeout", "-k", "15", str(TIMEOUT_S), *SNAKEMAKE, *args],
-                          cwd=workdir, capture_output=True, text=True, env=env)
-    assert done.returncode == 0, \
-        f"snakemake failed ({done.returncode}):\n{done.stdout}\n{done.stderr}"
+    for _ in range(2):
+        done = subprocess.run(["timeout", "-k", "15", str(TIMEOUT_S), *SNAKEMAKE, *args],
+                              cwd=workdir, capture_output=True, text=True, env=env)
+        assert done.returncode == 0, \
+            f"snakemake failed ({done.returncode}):\n{done.stdout}\n{done.stderr}"
 
 
 @pytest.fixture(scope="module")
@@ -98,7 +100,8 @@ def test_sessions_ran_as_grouped_slurm_jobs(runs):
     every submission has its slurm log, and besides the session groups only the replay
     jobs (a re-simulation each) were submitted: aggregation and report are local rules."""
     _, slurm = runs
-    log = max((slurm / ".snakemake" / "log").glob("*.snakemake.log")).read_text()
+    log = "".join(p.read_text()
+                  for p in sorted((slurm / ".snakemake" / "log").glob("*.snakemake.log")))
     submitted = re.findall(r"submitted with SLURM jobid (\d+) \(log: (\S+)\)", log)
     sessions = Counter(p.parent.parent.parent.name.removeprefix("study=")
                        for p in (slurm / "results" / "sessions").rglob("runs.parquet"))

@@ -29,11 +29,19 @@ def make_workdir(target: Path) -> Path:
     return target
 
 
+STAGE2_PENDING = "run again to build stage 2"
+"""What the Snakefile's onsuccess prints when it built stage 1 only (docs/pipeline.md 6b)."""
+
+
 def snakemake(workdir: Path, *args: str, check: bool = True) -> subprocess.CompletedProcess:
-    """Run the Snakemake CLI on the ci profile in ``workdir``."""
+    """Run the Snakemake CLI on the ci profile in ``workdir``, and once more if it built
+    stage 1 of boundary location only, as `make run` does."""
     env = {**os.environ, "PYTHONDONTWRITEBYTECODE": "1"}
     done = subprocess.run([*SNAKEMAKE, *CI, *args], cwd=workdir, capture_output=True,
                           text=True, timeout=600, env=env)
+    if done.returncode == 0 and STAGE2_PENDING in done.stdout + done.stderr:
+        done = subprocess.run([*SNAKEMAKE, *CI, *args], cwd=workdir, capture_output=True,
+                              text=True, timeout=600, env=env)
     if check and done.returncode != 0:
         raise AssertionError(f"snakemake failed ({done.returncode}):\n{done.stdout}\n"
                              f"{done.stderr}")

@@ -181,7 +181,7 @@ def test_a_stage1_result_without_its_lock_entry_is_refused(ci_run, tmp_path):
     shutil.copytree(ci_run / "results", workdir / "results")
     done = snakemake(workdir, "--dry-run", check=False)
     assert done.returncode != 0
-    assert "is not locked yet" in done.stderr + done.stdout
+    assert "protocol/stage2.lock has no entry 'ci/ci_boundary'" in done.stderr + done.stdout
     assert "delete it to redo the selection and lock" in done.stderr + done.stdout
 
 

@@ -3,12 +3,14 @@ effects (ladder) of each boundary study, the point its preregistered selection r
 and the stage-2 lock (protocol/stage2.lock, written the first time, refused if the stage-1
 records change).
 
-A checkpoint: the sessions of a study with a located condition (docs/pipeline.md 6b) are
-known only once the lock holds the choice, so the DAG is re-evaluated after this job
-(common.smk, ``study_inputs``)."""
+The sessions of a study with a located condition (docs/pipeline.md 6b) are known only
+once the lock holds the choice: while a pick is pending, ``rule all`` asks for stage 1
+only, and the next invocation (``make run`` runs two) builds stage 2. (A checkpoint would
+do it in one invocation, but Snakemake 9 breaks group-components and resubmits running
+group jobs after a checkpoint on SLURM: snakemake#1217, #1628, executor-plugin-slurm#253.)"""
 
 
-checkpoint boundary_select:
+rule boundary_select:
     input:
         CHECK,
         runs=layout.STUDY_RUNS,

@@ -6,11 +6,9 @@ import shlex
 import sys
 from pathlib import Path
 
-from snakemake.exceptions import IncompleteCheckpointException, WorkflowError
-from snakemake.io import checkpoint_target
+from snakemake.exceptions import WorkflowError
 
 from pipeline import calibration, layout, located, provenance, replays
-from pipeline import protocol as protocol_loader
 
 # Jobs run with the Python of the environment running Snakemake (the venv of `make run`),
 # named by its prefix so that `snakemake`, `python -m snakemake` and `.venv/bin/python3`
@@ -44,44 +42,33 @@ def session_log(stage):
     return log_file(stage, "study={study}/condition={condition}/session={session}")
 
 
-def located_sources(study_id):
-    """The boundary studies a study's located conditions are located from (stage 2)."""
-    return sorted({c["located_from"] for c in PROTOCOL.declared_studies[study_id]["conditions"]
-                   if located.is_located(c)})
-
-
-def stage2_protocol(study_id):
-    """The protocol with the study's located conditions resolved: waits for the boundary
-    checkpoint of every source (raising IncompleteCheckpointException until it ran), then
-    reloads the profile so that it reads the stage-2 lock that checkpoint wrote."""
-    sources = located_sources(study_id)
-    for source in sources:
-        checkpoints.boundary_select.get(study=source)
-    if not sources:
-        return PROTOCOL
-    resolved = protocol_loader.load(PROFILE)
-    for state in located.of_study(resolved.located, study_id).values():
-        if state.status != located.PENDING:
-            continue
-        table = layout.STUDY_BOUNDARY.format(study=state.source)
-        if provenance.read_provenance(table).get("protocol_sha256") != resolved.sha256:
-            # a stage-1 table of an earlier freeze: its checkpoint reruns and locks first
-            raise IncompleteCheckpointException(checkpoints.boundary_select.rule,
-                                                checkpoint_target(table))
-        raise WorkflowError(f"study {study_id}: {state.reason}, but {table} exists; "
-                            "delete it to redo the selection and lock (or restore the lock)")
-    return resolved
-
-
 def study_inputs(template):
-    """Input function: ``template`` filled for every session of the wildcard's study (after
-    stage 1, for a study with located conditions)."""
+    """Input function: ``template`` filled for every session of the wildcard's study."""
 
     def inputs(wildcards):
-        study = stage2_protocol(wildcards.study).studies[wildcards.study]
+        study = PROTOCOL.studies[wildcards.study]
         return layout.session_paths(template, wildcards.study, study)
 
     return inputs
+
+
+def pending_sources():
+    """The boundary studies whose stage-1 pick a located condition still waits for (no
+    entry in protocol/stage2.lock). While there are any, this invocation builds stage 1
+    only (``rule all``); the next one, reading the lock, builds stage 2 and the rest. A
+    stage-1 table of the current freeze without its lock entry is refused: rebuilding it
+    would not re-lock it, since it is up to date."""
+    sources = sorted({s.source for s in PROTOCOL.located.values()
+                      if s.status == located.PENDING})
+    for source in sources:
+        table = Path(layout.STUDY_BOUNDARY.format(study=source))
+        if table.is_file() and \
+                provenance.read_provenance(table).get("protocol_sha256") == PROTOCOL.sha256:
+            raise WorkflowError(
+                f"protocol/stage2.lock has no entry '{located.lock_key(PROFILE, source)}', "
+                f"but {table} of this freeze exists; delete it to redo the selection and "
+                "lock (or restore the lock)")
+    return sources
 
 
 def located_inputs(wildcards):
