@@ -70,6 +70,21 @@ FOUR_ARM_OK = {1: ([1, 1], [0, 0], [0, 0], [0, 0]), 2: ([1, 0], [0, 0], [0, 0], 
 FOUR_ARMS = ("preset", "nose_down", "torque", "natural")
 
 
+def _effects_row(protocol_dir, tmp_path, runs_frame: pd.DataFrame) -> dict:
+    """Freeze the edited ci profile in the temp copy, run ``python -m pipeline effects`` on
+    ``runs_frame`` and return the one effects row read back from Parquet."""
+    from pipeline.__main__ import main
+
+    freeze.freeze(protocol_dir, profiles=["ci"])
+    proto = protocol.load("ci", protocol_dir)
+    runs, out = tmp_path / "runs.parquet", tmp_path / "effects.parquet"
+    provenance.write_table(runs_frame, runs, {"protocol_sha256": proto.sha256})
+    assert main(["--protocol-dir", str(protocol_dir), "effects", "--profile", "ci",
+                 "--study", "ci_jump", "--runs", str(runs), "--out", str(out)]) == 0
+    (row,) = pq.read_table(out).to_pandas().assign(study="ci_jump").to_dict("records")
+    return row
+
+
 def _four_arm_runs() -> pd.DataFrame:
     """A run table of ci_jump with four arms: ``first_contact_ok`` from FOUR_ARM_OK."""
     rows = []
@@ -86,7 +101,6 @@ def _four_arm_runs() -> pd.DataFrame:
 def test_weights_contrast_round_trip_through_the_effects_cli(protocol_dir, tmp_path):
     """A weights contrast in a claims file (temp copy, frozen there) gives the effects row
     of a hand computation through ``python -m pipeline effects`` and the report rows."""
-    from pipeline.__main__ import main
     from pipeline.report import claims, contrasts
 
     def four_arms(study):
@@ -99,13 +113,7 @@ def test_weights_contrast_round_trip_through_the_effects_cli(protocol_dir, tmp_p
         "id": "ci_ok_interaction", "status": "descriptive", "condition": "a20_r1_v8",
         "weights": {"preset": 1, "nose_down": -1, "torque": -1, "natural": 1},
         "endpoint": "first_contact_ok", "alternative": "two-sided", "gates": "descriptive"}]))
-    freeze.freeze(protocol_dir, profiles=["ci"])
-    proto = protocol.load("ci", protocol_dir)
-    runs, out = tmp_path / "runs.parquet", tmp_path / "effects.parquet"
-    provenance.write_table(_four_arm_runs(), runs, {"protocol_sha256": proto.sha256})
-    assert main(["--protocol-dir", str(protocol_dir), "effects", "--profile", "ci",
-                 "--study", "ci_jump", "--runs", str(runs), "--out", str(out)]) == 0
-    (row,) = pq.read_table(out).to_pandas().assign(study="ci_jump").to_dict("records")
+    row = _effects_row(protocol_dir, tmp_path, _four_arm_runs())
     # d = preset - nose_down - torque + natural per pair: sessions [1, 1], [1, 0], [0, 1],
     # [1, 0] -> session effects 1, 0.5, 0.5, 0.5; theta = 0.625; all four positive, so the
     # two-sided sign-flip p is 2 / 2^4; one contrast in the family: Holm p = raw p
@@ -147,7 +155,6 @@ def test_condition_weighted_contrast_round_trip_through_the_effects_cli(protocol
     """A condition-weighted contrast in a claims file (temp copy, frozen there) gives the
     effects row of a hand computation through ``python -m pipeline effects``, Parquet and
     the report rows."""
-    from pipeline.__main__ import main
     from pipeline.report import claims, contrasts
 
     def two_speeds(study):
@@ -161,13 +168,7 @@ def test_condition_weighted_contrast_round_trip_through_the_effects_cli(protocol
         "conditions": {"a20_r1_v9": 1, "a20_r1_v8": -1}, "arm_a": "preset",
         "arm_b": "natural", "endpoint": "takeoff_pitch_rad", "alternative": "less",
         "gates": "descriptive"}]))
-    freeze.freeze(protocol_dir, profiles=["ci"])
-    proto = protocol.load("ci", protocol_dir)
-    runs, out = tmp_path / "runs.parquet", tmp_path / "effects.parquet"
-    provenance.write_table(_ladder_runs(), runs, {"protocol_sha256": proto.sha256})
-    assert main(["--protocol-dir", str(protocol_dir), "effects", "--profile", "ci",
-                 "--study", "ci_jump", "--runs", str(runs), "--out", str(out)]) == 0
-    (row,) = pq.read_table(out).to_pandas().assign(study="ci_jump").to_dict("records")
+    row = _effects_row(protocol_dir, tmp_path, _ladder_runs())
     # session means v8: 0.2, 0.2, 0.2, 0.1 (theta 0.175); v9: 0, 0.2, 0.1, 0 (0.075);
     # tuples v9 - v8: -0.2, 0, -0.1, -0.1 -> zero dropped, ranks of 0.2, 0.1, 0.1: 3, 1.5,
     # 1.5, all negative: exact conditional W+ = 0 has probability 1/8
