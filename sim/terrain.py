@@ -119,22 +119,35 @@ class Terrain:
 
     def nearest_point(self, x: float, z: float) -> tuple[float, float, float]:
         """Nearest profile point (px, pz) to (x, z) and the signed distance to it (m,
-        negative below the surface), exact within ``_REACH_M`` of the surface (the tyre
-        contact search)."""
+        negative inside the ramp), exact within ``_REACH_M`` of the surface (the tyre
+        contact search).
+
+        The ramp is the region under its top surface (a height field with a vertical back
+        face), so the sign is that of z − h(x), h the height of the top surface at x (the
+        segment that spans x; the plane outside the ramp).  The side of the *nearest*
+        segment is not the sign: where the nearest point is the lip vertex, the face
+        segment and the back face tie, and a point past the lip below the face's
+        extension lies to the face's right although it is in the air.  That misread once
+        turned a wheel 1.3 m above the landing plane into a 1.3 m tyre deflection
+        (docs/platform.md, "Terrain").
+        """
         segs = self._segment_buckets.get(math.floor(x / _BUCKET_M))
         if segs is None:
             return x, 0.0, z
-        best = (math.inf, x, 0.0, 1.0)
+        best = (math.inf, x, 0.0)
+        above = None
         for x0, z0, dx, dz, inv_len2 in segs:
             ex, ez = x - x0, z - z0
+            if above is None and 0.0 < dx and 0.0 <= ex <= dx:
+                above = ez * dx >= dz * ex               # z ≥ h(x), first segment spanning x
             t = min(1.0, max(0.0, (ex * dx + ez * dz) * inv_len2))
             px, pz = x0 + t * dx, z0 + t * dz
             d2 = (x - px) ** 2 + (z - pz) ** 2
             if d2 < best[0]:
-                best = (d2, px, pz, dx * ez - dz * ex)   # > 0: left of the segment = above
-        d2, px, pz, side = best
+                best = (d2, px, pz)
+        d2, px, pz = best
         dist = math.sqrt(d2)
-        return px, pz, dist if side >= 0.0 else -dist
+        return px, pz, -dist if above is False else dist
 
     def mesh(self) -> tuple[list[list[float]], list[int]]:
         """Vertices and triangle indices of the ramp (top surface and back face).
