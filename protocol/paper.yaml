@@ -180,6 +180,17 @@ claims:
     paper: 6.7 deg landing-pitch degradation; first-contact pass rate 1.0 -> 0.067
     contrasts: [nd_contact_pitch_nose_down_vs_natural, nd_takeoff_pitch_nose_down_vs_natural]
     expected_sign: -1
+  - id: throttle_cut_counterfactual
+    section: Sec. V-B (torque bias, not plotted in Fig. 3)
+    claim: a matched-v0 pre-lip throttle cut removes most of the torque-bias landing gain at 30 and 35 deg
+    paper: torque-bias landing gains +4.8 / +7.0 deg (30 / 35 deg) fall to +1.6 / +2.0 deg with the cut
+    contrasts:
+      - cut_contact_pitch_bias_vs_natural_a30
+      - cut_contact_pitch_bias_vs_natural_cut_a30
+      - cut_contact_pitch_cut_interaction_a30
+      - cut_contact_pitch_bias_vs_natural_a35
+      - cut_contact_pitch_bias_vs_natural_cut_a35
+      - cut_contact_pitch_cut_interaction_a35
   - id: timing_confirmation
     section: Sec. IV (timing calibration)
     claim: the confirmed 0.35 s schedule shifts first-contact pitch against static and natural at 11.5 m/s (N = 30)
