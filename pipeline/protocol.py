@@ -15,7 +15,7 @@ import jsonschema
 import yaml
 
 from pipeline import located as located_mod
-from pipeline import semantics
+from pipeline import semantics, strict_yaml
 from pipeline.canonical import sha256_of
 from pipeline.errors import ProtocolError
 
@@ -103,7 +103,10 @@ def parse_file(root: Path, rel: str) -> Any:
     if not path.is_file():
         raise ProtocolError(str(path), "", "file missing")
     try:
-        document = yaml.safe_load(path.read_text(encoding="utf-8"))
+        document = strict_yaml.load(path.read_text(encoding="utf-8"))
+    except strict_yaml.DuplicateKeyError as exc:
+        raise ProtocolError(str(path), str(exc.key), "duplicate key",
+                            f"line {exc.line}: a key appears once per mapping") from exc
     except yaml.YAMLError as exc:
         raise ProtocolError(str(path), "", "not valid YAML", str(exc)) from exc
     validate(document, load_schema(schema_name(rel)), str(path))

@@ -56,6 +56,21 @@ def test_misspelt_key_is_named(protocol_dir):
     assert err.field == "sesions" and "additionalProperties" in err.rule
 
 
+@pytest.mark.parametrize(("text", "key", "line"), [
+    ("sessions: 3\n", "sessions", 1),                       # the file has sessions already
+    ("extra:\n  - {id: a, controller: neutral, id: b}\n", "id", 2),     # nested, flow style
+])
+def test_repeated_key_is_refused_with_its_line(protocol_dir, text, key, line):
+    """PyYAML would keep the last of two equal keys; a protocol file may not repeat one."""
+    path = protocol_dir / "studies" / "ci_static.yaml"
+    lines = path.read_text(encoding="utf-8").splitlines(keepends=True)
+    path.write_text("".join(lines) + text, encoding="utf-8")
+    err = _refused(protocol_dir)
+    assert err.file.endswith("studies/ci_static.yaml")
+    assert (err.field, err.rule) == (key, "duplicate key")
+    assert err.detail.startswith(f"line {len(lines) + line}:")
+
+
 def test_unknown_study_in_profile(protocol_dir):
     edit_yaml(protocol_dir / "profiles" / "ci.yaml", lambda d: d["studies"].append("nope"))
     err = _refused(protocol_dir)
