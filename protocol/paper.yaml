@@ -110,7 +110,16 @@ claims:
     section: Sec. V-C, Table I
     claim: landing-end suspension variants barely change landing pitch and load
     paper: pitch change at most 0.6 deg; peak deceleration within +-4.8 % (N = 30)
-    contrasts: []
+    # the variants are ours (protocol/studies/landing_end_20_13.yaml); the paper's load
+    # change is a percent, so the report adds effect / reference-arm mean for that endpoint
+    contrasts:
+      - le_contact_pitch_lift_vs_takeoff
+      - le_contact_pitch_drop_vs_takeoff
+      - le_contact_pitch_nose_down_vs_takeoff
+      - le_peak_decel_lift_vs_takeoff
+      - le_peak_decel_drop_vs_takeoff
+      - le_peak_decel_nose_down_vs_takeoff
+    relative_endpoints: [peak_decel_cfc10_g]
   - id: selector_execution
     section: Sec. V-C, Table I
     claim: the selector passes through, refuses and prepares as specified

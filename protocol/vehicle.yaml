@@ -105,6 +105,8 @@ controller_defaults:          # defaults for a run spec's controller.params (SPE
   torque_split_front: 0.25           # torque bias: front share of drive torque on the ramp
   throttle_cut_m: 0.0                # pre-lip zero-throttle distance (screening 0 / 1 / 2 m)
   airborne_u: null                   # element command after liftoff; null holds the ground one
+  landing_u: null                    # landing-end element command, from the apex through P2
+                                     #   (overrides airborne_u there); null: none
   dart_gain_nm_per_radps: 3000.0     # K per wheel
   dart_t_min_s: 0.2
   gate_table: null                   # DART speed gate baseline table (docs/interfaces.md §1)

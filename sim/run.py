@@ -17,6 +17,10 @@ Phases: P0 ground approach, P1 airborne, P2 landing window, STOP refusal standst
   flat, ``timeout`` otherwise).
 - In P1 the airborne law (DART or none: wheels coast) drives the wheels; in P2 the wheels
   coast.  The spin guard limits every command except in the ``dart_unguarded`` ablation.
+- Element command: the ground action's schedule from the latch, ``airborne_u`` (if given)
+  from liftoff, ``landing_u`` (if given) from the apex through P2 (the landing trigger,
+  recorded as ``landing_cmd_t_s``; our choice, docs/platform.md: a command from first
+  contact could not change first-contact pitch).
 - NaN states, tunnelling (a wheel centre more than half a radius under the surface or the
   COM under it) and exceptions end the run incomplete with a reason; nothing is raised.
 """
@@ -161,6 +165,8 @@ class _Loop:
         if self.phase == "P1":
             if math.isnan(ev["apex_t_s"]) and s.vz_massavg <= 0.0:
                 ev["apex_t_s"] = t
+                if self.spec.params["landing_u"] is not None:
+                    ev["landing_cmd_t_s"] = t
             if not math.isnan(ev["apex_t_s"]) and (any(s.contact) or s.contact_body):
                 ev.update(first_contact_t_s=t, first_contact_pitch_rad=s.pitch,
                           first_contact_roll_rad=s.roll)
@@ -177,13 +183,24 @@ class _Loop:
         return None
 
     # -- commands ----------------------------------------------------------------------
-    def _commands(self, t: float, s: State, v: float, d_lip: float):
-        spec, veh, p = self.spec, self.veh, self.spec.params
+    def _element_command(self, t: float, v: float, d_lip: float):
+        """The four-corner element command of this step: the ground action's schedule
+        (zero before the latch; it is advanced every step, its pulse bookkeeping included),
+        overridden by ``airborne_u`` after liftoff and by ``landing_u`` once the landing
+        trigger (apex) has fired."""
+        p = self.spec.params
         u = (0.0, 0.0, 0.0, 0.0)
         if self.schedule is not None:
             u = self.schedule.command(t, d_lip / max(v, 0.1))
         if self.phase in ("P1", "P2") and p["airborne_u"] is not None:
             u = p["airborne_u"]
+        if not math.isnan(self.events["landing_cmd_t_s"]):
+            u = p["landing_u"]
+        return u
+
+    def _commands(self, t: float, s: State, v: float, d_lip: float):
+        spec, veh, p = self.spec, self.veh, self.spec.params
+        u = self._element_command(t, v, d_lip)
         if self.phase in ("P0", "STOP"):
             tau_mean = self.speed.torque(t, v)
             if 0.0 < p["throttle_cut_m"] and d_lip <= p["throttle_cut_m"] and tau_mean > 0.0:

@@ -312,8 +312,9 @@ def _params(raw: Mapping, action: str, speed_gate: bool, defaults: Mapping,
     p["torque_split_front"] = _num(p["torque_split_front"], f"{where}.torque_split_front",
                                    lo=0.0, hi=1.0)
     p["throttle_cut_m"] = _num(p["throttle_cut_m"], f"{where}.throttle_cut_m", lo=0.0)
-    if p["airborne_u"] is not None:
-        p["airborne_u"] = _command(p["airborne_u"], f"{where}.airborne_u")
+    for key in ("airborne_u", "landing_u"):
+        if p[key] is not None:
+            p[key] = _command(p[key], f"{where}.{key}")
     p["dart_gain_nm_per_radps"] = _num(p["dart_gain_nm_per_radps"],
                                        f"{where}.dart_gain_nm_per_radps", lo=0.0, lo_open=True)
     p["dart_t_min_s"] = _num(p["dart_t_min_s"], f"{where}.dart_t_min_s", lo=0.0, lo_open=True)

@@ -18,6 +18,10 @@ and the located condition", else the verdict of the paper's condition ("not repr
 
 A claim with a ``summary`` (static authority, hard-limit audit) is "descriptive only" when
 the profile has the runs it summarises, else "not run in this profile".
+
+A claim with ``relative_endpoints`` (the paper states the change as a percent, e.g. the
+landing-end variants' peak deceleration, Table I) shows each two-arm row of those
+endpoints also relative to the arm-B mean (:func:`relative_text`).
 """
 
 import math
@@ -50,15 +54,25 @@ def check_references(protocol) -> None:
     """Refuse a claim naming a contrast id that no claim family under protocol/claims has
     (a typo would otherwise read as "not run in this profile")."""
     root = Path(protocol.root)
-    known = {c["id"] for path in sorted((root / "claims").glob("*.yaml"))
+    known = {c["id"]: c for path in sorted((root / "claims").glob("*.yaml"))
              for c in protocol_loader.parse_file(root, f"claims/{path.name}")["contrasts"]}
     for i, claim in enumerate(paper_claims(protocol)):
+        listed = []
         for key in ("contrasts", "located_contrasts"):
             for j, cid in enumerate(claim.get(key, [])):
                 if cid not in known:
                     raise ProtocolError(protocol.path(PAPER_FILE), f"claims[{i}].{key}[{j}]",
                                         "unknown contrast",
                                         f"'{cid}' is in no file under {root / 'claims'}")
+                listed.append(known[cid])
+        two_arm = {c["endpoint"] for c in listed if "arm_a" in c and "weights" not in c
+                   and "conditions" not in c}
+        for j, endpoint in enumerate(claim.get("relative_endpoints", [])):
+            if endpoint not in two_arm:
+                raise ProtocolError(protocol.path(PAPER_FILE),
+                                    f"claims[{i}].relative_endpoints[{j}]",
+                                    "not the endpoint of a listed two-arm contrast",
+                                    f"'{endpoint}': a relative change needs an arm-B mean")
 
 
 def _passes(row: dict, expected_sign: int | None) -> bool:
@@ -112,9 +126,25 @@ def _scaled(endpoint: str) -> tuple[float, str]:
     return 1.0, ""
 
 
-def describe_row(r: dict) -> str:
-    """Our numbers of one effects row: the contrast, k/n per arm, effect [cluster CI],
-    Holm p, result; or why it did not run."""
+def relative_text(r: dict) -> str:
+    """The effect of a two-arm row relative to the arm-B (reference) mean, in percent:
+    100 θ̂ / ȳ_B with the cluster interval scaled by the same ȳ_B (``mean_b``, the mean over
+    the analysis pairs; its own sampling error is not in the interval), e.g.
+    ``+2.1 % of the preset_takeoff mean 31.4 [-0.5 %, +4.6 %]``; empty without an arm B,
+    an effect or a nonzero finite mean."""
+    mean = r.get("mean_b")
+    if (r.get("arm_b") is None or mean is None or pd.isna(mean) or mean == 0.0
+            or pd.isna(r["effect"])):
+        return ""
+    pct = [100.0 * r[k] / mean for k in ("effect", "ci_low", "ci_high")]
+    return (f"{pct[0]:+.3g} % of the {r['arm_b']} mean {mean:.3g} "
+            f"[{pct[1]:+.3g} %, {pct[2]:+.3g} %]")
+
+
+def describe_row(r: dict, relative: bool = False) -> str:
+    """Our numbers of one effects row: the contrast, k/n per arm, effect [cluster CI]
+    (with ``relative``, also :func:`relative_text`), Holm p, result; or why it did not
+    run."""
     if str(r.get("note") or "").startswith(NOT_RUN_NOTE):
         return f"{r['id']} ({r['status']}): {r['note']}"
     factor, unit = _scaled(r["endpoint"])
@@ -122,6 +152,8 @@ def describe_row(r: dict) -> str:
     counts = f"{counts}; " if counts else ""
     effect = (f"effect {r['effect'] * factor:+.3g}{unit} [{r['ci_low'] * factor:+.3g}, "
               f"{r['ci_high'] * factor:+.3g}]" if not pd.isna(r["effect"]) else "no effect")
+    share = relative_text(r) if relative else ""
+    effect = f"{effect}, {share}" if share else effect
     result = ("" if r["status"] != "confirmatory" else
               "; claim passes" if _passes(r, None) else "; claim fails")
     return (f"{r['id']} ({r['status']}, {contrast_text(r)}): {counts}{effect}, "
@@ -176,7 +208,9 @@ def claims_table(protocol, effects: pd.DataFrame, runs: dict[str, pd.DataFrame],
             sign = claim.get("expected_sign")
             result = (located_verdict(paper_rows, located_rows, sign) if len(located_rows)
                       else verdict(paper_rows, sign))
-            ours = "; ".join(describe_row(r) for frame in (paper_rows, located_rows)
+            relative = set(claim.get("relative_endpoints", []))
+            ours = "; ".join(describe_row(r, r["endpoint"] in relative)
+                             for frame in (paper_rows, located_rows)
                              for r in frame.to_dict("records")) or None
         listed = [*claim["contrasts"], *claim.get("located_contrasts", [])]
         rows.append({"claim": claim["id"], "section": claim["section"],

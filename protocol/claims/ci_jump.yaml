@@ -19,3 +19,11 @@ contrasts:
     endpoint: first_contact_ok
     alternative: two-sided
     gates: descriptive
+  - id: ci_peak_decel_land_vs_preset
+    status: descriptive
+    condition: a20_r1_v8
+    arm_a: preset_land
+    arm_b: preset
+    endpoint: peak_decel_cfc10_g
+    alternative: two-sided
+    gates: descriptive

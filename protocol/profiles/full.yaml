@@ -20,7 +20,8 @@ studies: [static_authority, first_contact_35_13, post_touchdown_35_13, calibrati
           held_out_interpolation,
           kicker_r35_ladder, kicker_r22_ladder, kicker_2x2, guard_ablation_40_13,
           ablation_all_on, ablation_no_aero, ablation_no_wheel_drag, ablation_no_motor,
-          ablation_no_tyre, boundary_scan_stage1, boundary_40_13, selector_lead_35_13]
+          ablation_no_tyre, boundary_scan_stage1, boundary_40_13, selector_lead_35_13,
+          landing_end_20_13]
 claims: [first_contact, post_touchdown, dart_s,
          stroke_r10, stroke_r20, ends_20, ends_35, robust_mass_lo, robust_mass_hi,
          robust_cog_fwd, cross_geometry_takeoff, cross_geometry_landing,
@@ -29,4 +30,4 @@ claims: [first_contact, post_touchdown, dart_s,
          timing_sweep, timing_confirm, timing_11_5, boundary, landing_loads, factorial_35_16,
          washboard, held_out_interpolation, kicker_r35_rate, kicker_r35_descriptive,
          kicker_r22_rate, kicker_r22_descriptive, kicker_2x2_rate, kicker_2x2_descriptive,
-         guard_ablation, boundary_40_13, selector_lead]
+         guard_ablation, boundary_40_13, selector_lead, landing_end]

@@ -217,6 +217,39 @@ def test_unknown_contrast_in_a_paper_claim_is_refused(protocol_dir):
         claims.check_references(protocol.load("ci", protocol_dir))
 
 
+def test_claim_row_gives_the_effect_relative_to_the_arm_b_mean():
+    """Peak deceleration a = 31, 33, 30, 34 g, b = 30 g (sessions 1, 1, 2, 2): d = 1, 3, 0,
+    4, session effects 2 and 2, effect 2 g = +6.67 % of the b mean 30 g; shown only when
+    asked, and never for a weights row (no arm-B mean)."""
+    runs = _runs([1, 1, 1, 1], [1, 1, 1, 1])
+    runs["peak_decel_cfc10_g"] = [31.0, 30.0, 33.0, 30.0, 30.0, 30.0, 34.0, 30.0]
+    base = {"family": "f", "status": "descriptive", "condition": "c",
+            "endpoint": "peak_decel_cfc10_g", "alternative": "two-sided",
+            "gates": DESCRIPTIVE_GATES}
+    effects = contrast_table(runs, [{**base, "id": "two", "arm_a": "a", "arm_b": "b"},
+                                    {**base, "id": "mix", "weights": {"a": 1, "b": -1}}],
+                             n_resamples=50).set_index("id")
+    two = {**effects.loc["two"], "id": "two"}
+    assert two["effect"] == pytest.approx(2.0) and two["mean_b"] == pytest.approx(30.0)
+    assert claims.relative_text(two).startswith("+6.67 % of the b mean 30 [")
+    assert ", +6.67 % of the b mean 30 [" in claims.describe_row(two, relative=True)
+    assert "%" not in claims.describe_row(two)
+    assert claims.relative_text({**effects.loc["mix"], "id": "mix"}) == ""
+
+
+def test_relative_endpoint_of_no_listed_two_arm_contrast_is_refused(protocol_dir):
+    def change(doc):
+        index = next(i for i, c in enumerate(doc["claims"]) if c["id"] == "landing_end_variants")
+        doc["claims"][index]["relative_endpoints"] = ["takeoff_pitch_rad"]
+        change.index = index
+
+    edit_yaml(protocol_dir / "paper.yaml", change)
+    message = (rf"field 'claims\[{change.index}\]\.relative_endpoints\[0\]': not the "
+               "endpoint of a listed two-arm contrast")
+    with pytest.raises(ProtocolError, match=message):
+        claims.check_references(protocol.load("ci", protocol_dir))
+
+
 def test_ablation_summary_medians_and_differences_to_all_on():
     """Medians of the natural arm per (option set, condition), the paired preset shift, and
     each minus the all-on row of the same condition (hand-computed)."""

@@ -62,3 +62,27 @@ def test_wheel_torque_pulse_changes_pitch_rate_by_momentum_exchange(zero_g_world
     wheel_momentum = veh.wheel_spin_inertia * d_spin
     drift = np.linalg.norm(angular_momentum(world.client, world.body, world.all_joints) - l0)
     assert drift / wheel_momentum < 0.005
+
+
+def test_element_stroke_in_zero_g_turns_the_body_by_the_internal_reaction(zero_g_world):
+    """A nose-down element stroke (front retract, rear extend; the landing-end command of
+    landing_end_20_13) in flight: total angular momentum stays at its initial zero, and the
+    body turns nose-down by the unsprung masses' exchange Σ m_u x_i Δq_i / I_yy."""
+    world = zero_g_world
+    veh = world.vehicle
+    s0 = world.state()
+    l0 = angular_momentum(world.client, world.body, world.all_joints)
+    peak = 0.0
+    for _ in range(100):                      # 1 s: the 2 /s slew and the spring settle
+        world.step([0.0] * 4, [-1.0, -1.0, 1.0, 1.0])
+        peak = max(peak, abs(world.state().pitch_rate))
+    s1 = world.state()
+    dq = [b - a for a, b in zip(s0.stroke, s1.stroke, strict=True)]
+    m_u = veh.hub_mass + veh.wheel_mass
+    predicted = sum(m_u * x * d for x, d in zip(veh.corner_x, dq, strict=True)) / veh.pitch_inertia
+    measured = s1.pitch - s0.pitch
+    assert dq[0] < -0.05 and dq[2] > 0.04     # front retracted, rear extended
+    assert measured == pytest.approx(predicted, rel=0.02)
+    assert -np.radians(1.0) < measured < 0.0
+    drift = np.linalg.norm(angular_momentum(world.client, world.body, world.all_joints) - l0)
+    assert drift / (veh.pitch_inertia * peak) < 0.005

@@ -75,9 +75,14 @@ def test_outputs_exist_and_carry_the_frozen_hash(ci_run):
                 "nuisance_friction_scale"} <= set(runs.columns)
     jump = pq.read_table(ci_run / layout.STUDY_RUNS.format(study="ci_jump")).to_pandas()
     assert jump["liftoff"].all() and jump["timebase_ok"].all()
+    landing = jump["arm"] == "preset_land"       # the landing command fires at the apex
+    assert landing.any()
+    assert (jump.loc[landing, "landing_cmd_t_s"] == jump.loc[landing, "apex_t_s"]).all()
+    assert jump.loc[~landing, "landing_cmd_t_s"].isna().all()
     effects = pq.read_table(ci_run / layout.STUDY_EFFECTS.format(study="ci_jump")).to_pandas()
     assert list(effects["id"]) == ["ci_takeoff_pitch_preset_vs_natural",
-                                   "ci_first_contact_ok_preset_vs_natural"]
+                                   "ci_first_contact_ok_preset_vs_natural",
+                                   "ci_peak_decel_land_vs_preset"]
     report = (ci_run / layout.REPORT).read_text()
     assert sha in report and "ci_takeoff_pitch_preset_vs_natural" in report
 

@@ -39,6 +39,15 @@ properties:
         expected_sign:
           description: the paper's sign of the effect (arm_a - arm_b, or the weighted sum) of the listed contrasts
           enum: [-1, 1]
+        relative_endpoints:
+          description: >
+            endpoints of the listed two-arm contrasts whose effects the report also gives
+            relative to the arm-B (reference) mean, effect / mean_b, where the paper states
+            the change as a percent (pipeline/report/claims.py)
+          type: array
+          uniqueItems: true
+          minItems: 1
+          items: {$ref: "#/$defs/id"}
         summary:
           description: a descriptive quantity the report computes instead of a contrast
           oneOf:

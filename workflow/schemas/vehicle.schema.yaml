@@ -166,8 +166,8 @@ properties:
     type: object
     additionalProperties: false
     required: [preset_u, preset_scale, t_lead_s, t_act_s, t_pulse_s, gamma_release,
-               torque_split_front, throttle_cut_m, airborne_u, dart_gain_nm_per_radps,
-               dart_t_min_s, gate_table]
+               torque_split_front, throttle_cut_m, airborne_u, landing_u,
+               dart_gain_nm_per_radps, dart_t_min_s, gate_table]
     properties:
       preset_u: {$ref: "#/$defs/corners"}
       preset_scale: {type: number, minimum: 0, maximum: 1}
@@ -182,6 +182,11 @@ properties:
       torque_split_front: {type: number, minimum: 0, maximum: 1}
       throttle_cut_m: {$ref: "#/$defs/nonneg"}
       airborne_u:
+        oneOf: [{type: "null"}, {$ref: "#/$defs/corners"}]
+      landing_u:
+        description: >
+          landing-end element command (fl fr rl rr), applied from the apex of the flight
+          through P2 in place of airborne_u (docs/platform.md); null: no landing command
         oneOf: [{type: "null"}, {$ref: "#/$defs/corners"}]
       dart_gain_nm_per_radps: {$ref: "#/$defs/pos"}
       dart_t_min_s: {$ref: "#/$defs/pos"}
