@@ -123,6 +123,8 @@ def _scaled(endpoint: str) -> tuple[float, str]:
         return 180.0 / math.pi, " deg/s"
     if endpoint.endswith("_rad"):
         return 180.0 / math.pi, " deg"
+    if endpoint.endswith("_g"):
+        return 1.0, " g"
     return 1.0, ""
 
 

@@ -8,7 +8,7 @@ description: >
   35 deg speed ladder, the timing sweep, confirmation and confirmatory study at 11.5 m/s, the
   21-point tabletop calibration, boundary confirmation with landing loads, the 35/16
   factorial, washboard, held-out interpolation, the 20 deg kicker mechanism ladders (R = 35
-  m, held-out R = 22 m, 2 x 2 radius x arc), guard ablation, the physics-option ablation
+  m, held-out R = 22 m, 2 x 2 radius x arc), guard ablation, the physics-option ablation,
   the stage-1 boundary scan, the selector lead time, the matched-v0 throttle-cut
   counterfactual of the torque-bias baseline and the landing-end variants.
 studies: [static_authority, first_contact_35_13, post_touchdown_35_13, calibration_tabletop,

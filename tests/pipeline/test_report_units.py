@@ -232,6 +232,7 @@ def test_claim_row_gives_the_effect_relative_to_the_arm_b_mean():
     two = {**effects.loc["two"], "id": "two"}
     assert two["effect"] == pytest.approx(2.0) and two["mean_b"] == pytest.approx(30.0)
     assert claims.relative_text(two).startswith("+6.67 % of the b mean 30 [")
+    assert "effect +2 g [" in claims.describe_row(two)
     assert ", +6.67 % of the b mean 30 [" in claims.describe_row(two, relative=True)
     assert "%" not in claims.describe_row(two)
     assert claims.relative_text({**effects.loc["mix"], "id": "mix"}) == ""
