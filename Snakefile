@@ -43,6 +43,7 @@ include: "workflow/rules/report.smk"
 localrules:
     run_table,
     calibration_tables,
+    gate_table,
     effects,
     decisions,
     perturbation_audit,
@@ -68,6 +69,7 @@ rule all:
         layout.REPORT_HTML,
         expand(layout.CALIBRATION_TABLE, study=PROTOCOL.calibration_studies,
                table=calibration.TABLES),
+        expand(layout.CALIBRATION_TABLE, study=PROTOCOL.gate_studies, table=gatetable.TABLE),
         expand(layout.STUDY_DECISIONS, study=PROTOCOL.selector_studies),
         expand(layout.STUDY_PERTURBATION, study=PROTOCOL.perturbation_studies),
         expand(layout.STUDY_BOUNDARY, study=PROTOCOL.boundary_studies),

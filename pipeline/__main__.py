@@ -6,6 +6,8 @@
     python -m pipeline runs    --profile P --study S --out results/S/runs.parquet
     python -m pipeline calibrate --profile P --study S --runs results/S/runs.parquet
                                --calmap F --outcome F --baseline F
+    python -m pipeline gatetable --profile P --study S --runs results/S/runs.parquet
+                               --out results/S/gate.parquet
     python -m pipeline effects --profile P --study S --runs results/S/runs.parquet
                                --out results/S/effects.parquet
     python -m pipeline decisions --profile P --study S --runs results/S/runs.parquet
@@ -37,6 +39,7 @@ from pipeline import (
     embedding,
     expand,
     freeze,
+    gatetable,
     perturbation,
     protocol,
     provenance,
@@ -90,7 +93,7 @@ def cmd_spec(args) -> None:
     """Write the session spec JSON of one (study, condition, session)."""
     proto = _frozen(args)
     extra, tables_rows = {}, None
-    if args.study in proto.selector_studies:
+    if args.study in proto.calibrated_studies:
         tables_rows, extra["calibration"] = embedding.load(proto, args.study)
     prov = provenance.make(proto, **extra)
     _write_json(args.out, expand.session_spec(proto, args.study, args.condition, args.session,
@@ -102,7 +105,7 @@ def cmd_runs(args) -> None:
     proto = _frozen(args)
     frame, extra = tables.run_table(proto, args.study)
     recorded = extra.pop("calibration")
-    if args.study in proto.selector_studies:
+    if args.study in proto.calibrated_studies:
         extra["calibration"] = embedding.check_sessions(proto, args.study, recorded)
     provenance.write_table(frame, args.out, provenance.make(
         proto, study=args.study, **extra, **tables.located_provenance(proto, args.study)))
@@ -123,6 +126,26 @@ def cmd_calibrate(args) -> None:
             proto, study=args.study, **_upstream(prov), table=table,
             table_sha256=calibration.digest(frame), runs_used=len(runs),
             runs_excluded_timebase=excluded, **proto.studies[args.study]["calibration"]))
+
+
+def cmd_gatetable(args) -> None:
+    """Build gate.parquet, the DART speed gate's table, of a calibration study with a
+    ``calibration.gate_rule`` (``pipeline.gatetable``)."""
+    proto = _frozen(args)
+    if args.study not in proto.gate_studies:
+        raise ProtocolError(proto.path(f"studies/{args.study}.yaml"), "calibration.gate_rule",
+                            "no gate rule", f"'{args.study}' is not a calibration study with "
+                            "a gate_rule block")
+    prov = tables.check_same_protocol(Path(args.runs), proto)
+    runs, excluded = calibration.calibration_runs(proto, args.study,
+                                                  pq.read_table(args.runs).to_pandas())
+    block = proto.studies[args.study]["calibration"]["gate_rule"]
+    frame = gatetable.build(runs, gatetable.GateRule.from_protocol(block))
+    provenance.write_table(frame, args.out, provenance.make(
+        proto, study=args.study, **_upstream(prov), table=gatetable.TABLE,
+        table_sha256=calibration.digest(frame), runs_used=len(runs),
+        runs_excluded_timebase=excluded, gate_rule=block,
+        profile_classes=proto.studies[args.study]["calibration"]["profile_classes"]))
 
 
 def cmd_effects(args) -> None:
@@ -221,6 +244,7 @@ def parser() -> argparse.ArgumentParser:
                 ("spec", cmd_spec, ("study", "condition", "session")),
                 ("runs", cmd_runs, ("study",)),
                 ("calibrate", cmd_calibrate, ("study", "runs", *calibration.TABLES)),
+                ("gatetable", cmd_gatetable, ("study", "runs")),
                 ("effects", cmd_effects, ("study", "runs")),
                 ("decisions", cmd_decisions, ("study", "runs")),
                 ("boundary", cmd_boundary, ("study", "runs")),

@@ -2,7 +2,7 @@
 
 from typing import Any
 
-from pipeline import embedding, platform, seeds
+from pipeline import embedding, gatetable, platform, seeds
 from pipeline.errors import ProtocolError
 
 
@@ -15,15 +15,21 @@ def controller_of(protocol, study_id: str, arm: dict, condition: dict,
                   calibration: dict[str, list[dict]] | None) -> dict[str, Any]:
     """The run spec's ``controller`` of an arm: the named controller with the arm's params
     deep-merged over its own; a selector's params completed with the condition's profile
-    class and the ``calibration`` tables (rows by table name) of that class."""
+    class and the ``calibration`` tables (rows by table name) of that class; a speed-gated
+    arm's ``gate_table`` = the gate rows of the condition's class and ramp angle."""
     named = protocol.controllers[arm["controller"]]
     params = platform.deep_merge(named.get("params", {}), arm.get("params", {}))
+    needs = [what for what, needed in (("a selector", named["action"] == "selector"),
+                                       ("speed-gated", named["speed_gate"])) if needed]
+    if needs and calibration is None:
+        raise ValueError(f"arm '{arm['id']}' of study '{study_id}' is {needs[0]}: "
+                         "the calibration tables are required")
     if named["action"] == "selector":
-        if calibration is None:
-            raise ValueError(f"arm '{arm['id']}' of study '{study_id}' is a selector: "
-                             "the calibration tables are required")
         params["selector"] = embedding.selector_params(protocol, study_id, condition,
                                                        params["selector"], calibration)
+    if named["speed_gate"]:
+        params["gate_table"] = embedding.gate_params(protocol, study_id, condition,
+                                                     calibration[gatetable.TABLE])
     return {"action": named["action"], "airborne": named["airborne"],
             "speed_gate": named["speed_gate"], "params": params}
 
@@ -33,7 +39,7 @@ def session_spec(protocol, study_id: str, condition_id: str, session: int,
                  calibration: dict[str, list[dict]] | None = None) -> dict[str, Any]:
     """Every run of one session, pair by pair, arms in their seeded order.
 
-    ``calibration``: the tables a selector study's arms embed (``embedding.load``)."""
+    ``calibration``: the tables a calibrated study's arms embed (``embedding.load``)."""
     study = protocol.studies.get(study_id)
     if study is None:
         raise ProtocolError(protocol.path(f"profiles/{protocol.profile}.yaml"), "studies",

@@ -176,9 +176,24 @@ class Protocol:
                 if "perturbation_audit" in self.studies[s]["calibration"]]
 
     @property
-    def selector_studies(self) -> list[str]:
-        """Selected studies whose selector arms embed a calibration (``calibrated_by``)."""
+    def gate_studies(self) -> list[str]:
+        """Selected calibration studies that yield the speed gate's table
+        (``calibration.gate_rule``, ``pipeline.gatetable``), in profile order."""
+        return [s for s in self.calibration_studies
+                if "gate_rule" in self.studies[s]["calibration"]]
+
+    @property
+    def calibrated_studies(self) -> list[str]:
+        """Selected studies whose selector or speed-gated arms embed a calibration
+        (``calibrated_by``)."""
         return [s for s, doc in self.studies.items() if "calibrated_by" in doc]
+
+    @property
+    def selector_studies(self) -> list[str]:
+        """Selected calibrated studies with a selector arm (they yield decisions.parquet)."""
+        return [s for s in self.calibrated_studies
+                if any(self.controllers[a["controller"]]["action"] == "selector"
+                       for a in self.studies[s]["arms"])]
 
     @property
     def boundary_studies(self) -> list[str]:

@@ -117,6 +117,11 @@ def check_study(protocol, study_id: str) -> None:
             raise ProtocolError(file, f"arms[{index}].controller", "unknown controller",
                                 f"'{arm['controller']}' is not in "
                                 f"{protocol.path('controllers.yaml')}")
+        if "gate_table" in arm.get("params", {}):
+            raise ProtocolError(file, f"arms[{index}].params.gate_table",
+                                "the gate table is embedded by the pipeline",
+                                "use a speed-gated controller and calibrated_by; the table "
+                                "comes from the calibration's gate.parquet")
 
 
 def check_overrides(protocol, study_id: str) -> None:
@@ -147,13 +152,21 @@ def check_overrides(protocol, study_id: str) -> None:
 
 
 def check_controllers(protocol) -> None:
-    """Only a selector controller takes ``params.selector`` (the schema checks its keys)."""
+    """Only a selector controller takes ``params.selector`` (the schema checks its keys);
+    no controller sets ``params.gate_table``: the pipeline embeds it from the calibration's
+    gate.parquet (a hand-written table would not be the calibration's)."""
     for name, controller in protocol.controllers.items():
         if controller["action"] != "selector" and "selector" in controller.get("params", {}):
             raise ProtocolError(protocol.path("controllers.yaml"),
                                 f"controllers.{name}.params.selector",
                                 "only a selector controller takes selector params",
                                 f"action is '{controller['action']}'")
+        if "gate_table" in controller.get("params", {}):
+            raise ProtocolError(protocol.path("controllers.yaml"),
+                                f"controllers.{name}.params.gate_table",
+                                "the gate table is embedded by the pipeline",
+                                "set speed_gate: true and calibrated_by in the study; the "
+                                "table comes from its calibration's gate.parquet")
 
 
 def check_seeds(protocol) -> None:
@@ -239,24 +252,30 @@ def _candidate_conditions(protocol, study_id: str):
 
 
 def check_selector_study(protocol, study_id: str) -> None:
-    """Selector arms need ``calibrated_by`` (and it needs one): a calibration study of the
-    profile that classes every condition's terrain; an arm's merged selector params must
-    still satisfy the controllers schema."""
+    """Selector and speed-gated arms need ``calibrated_by`` (and it needs one): a
+    calibration study of the profile that classes every condition's terrain; an arm's
+    merged selector params must still satisfy the controllers schema; a speed-gated arm's
+    calibration yields the gate table and covers every condition's class and exact ramp
+    angle (``check_gated_conditions``)."""
     rel = f"studies/{study_id}.yaml"
     file = protocol.path(rel)
     study = protocol.documents[rel]
-    selector_arms = [i for i, arm in enumerate(study["arms"])
-                     if protocol.controllers[arm["controller"]]["action"] == "selector"]
+    controllers = [protocol.controllers[arm["controller"]] for arm in study["arms"]]
+    selector_arms = [i for i, c in enumerate(controllers) if c["action"] == "selector"]
+    gated_arms = [i for i, c in enumerate(controllers) if c["speed_gate"]]
     calibration_id = study.get("calibrated_by")
     if calibration_id is None:
-        if selector_arms:
-            raise ProtocolError(file, "calibrated_by", "required: the study has a selector arm",
-                                f"arm '{study['arms'][selector_arms[0]]['id']}' embeds the "
-                                "tables of a calibration study")
+        for arms, what, embeds in ((selector_arms, "a selector arm", "the tables"),
+                                   (gated_arms, "a speed-gated arm", "the gate table")):
+            if arms:
+                raise ProtocolError(file, "calibrated_by", f"required: the study has {what}",
+                                    f"arm '{study['arms'][arms[0]]['id']}' embeds {embeds} "
+                                    "of a calibration study")
         return
-    if not selector_arms:
-        raise ProtocolError(file, "calibrated_by", "the study has no selector arm",
-                            "remove calibrated_by or add an arm with a selector controller")
+    if not selector_arms and not gated_arms:
+        raise ProtocolError(file, "calibrated_by", "the study has no selector or speed-gated arm",
+                            "remove calibrated_by or add an arm with a selector or speed-gated "
+                            "controller")
     if "calibration" not in protocol.declared_studies.get(calibration_id, {}):
         raise ProtocolError(file, "calibrated_by", "unknown calibration study",
                             f"'{calibration_id}' is not a calibration study of profile "
@@ -274,11 +293,44 @@ def check_selector_study(protocol, study_id: str) -> None:
             raise ProtocolError(file, where, "profile class not calibrated",
                                 f"no condition of study '{calibration_id}' is of class "
                                 f"'{cls}'{note}")
+    if gated_arms:
+        check_gated_conditions(protocol, study_id, study["arms"][gated_arms[0]]["id"])
     for index in selector_arms:
         arm = study["arms"][index]
         if "params" in arm:
             _check_merged_selector(protocol, arm["controller"], arm["params"], file,
                                    f"arms[{index}].params")
+
+
+def check_gated_conditions(protocol, study_id: str, arm_id: str) -> None:
+    """A study with a speed-gated arm (``arm_id``, the first): its calibration study has a
+    ``gate_rule`` (so it yields gate.parquet), and every condition it may run has a ramp
+    angle at which that study has a calibration point of the condition's class. The gate
+    reads the rows at exactly the condition's designed angle (``gatetable.gate_rows``): it
+    interpolates in speed only, so another angle is refused here, not approximated."""
+    file = protocol.path(f"studies/{study_id}.yaml")
+    calibration_id = protocol.declared_studies[study_id]["calibrated_by"]
+    block = protocol.declared_studies[calibration_id]["calibration"]
+    if "gate_rule" not in block:
+        raise ProtocolError(file, "calibrated_by", "the calibration study has no gate_rule",
+                            f"arm '{arm_id}' is speed-gated and embeds gate.parquet, which "
+                            f"study '{calibration_id}' yields only with calibration.gate_rule")
+    classes = block["profile_classes"]
+    covered = {(p["profile_class"], p["angle_deg"])
+               for p in calibration.points(protocol, calibration_id).values()}
+    for where, condition, note in _candidate_conditions(protocol, study_id):
+        point = calibration.point(protocol, classes, condition)
+        if point["angle_deg"] is None:
+            raise ProtocolError(file, where, "a speed-gated arm needs a ramp angle",
+                                f"terrain '{condition['terrain']}'{note} has angle_deg null "
+                                f"(arm '{arm_id}')")
+        if (point["profile_class"], point["angle_deg"]) not in covered:
+            angles = sorted(a for c, a in covered if c == point["profile_class"])
+            raise ProtocolError(file, where, "ramp angle not calibrated for the speed gate",
+                                f"study '{calibration_id}' has no point of class "
+                                f"'{point['profile_class']}' at {point['angle_deg']:g} deg"
+                                f"{note} (its angles: {', '.join(f'{a:g}' for a in angles)}); "
+                                f"the gate table is read at the exact angle (arm '{arm_id}')")
 
 
 def _check_merged_selector(protocol, controller: str, params: dict, file: str,

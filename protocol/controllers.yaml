@@ -79,6 +79,21 @@ controllers:
     speed_gate: false
     params:
       selector: {variant: joint, delta_angle_deg: 0.5, delta_speed_mps: 0.2, n_min_mps2: 2.0}
+  # The DART speed gate (SPEC §4, paper Sec. III-C): at the latch, pass / reshape / refuse
+  # from params.gate_table, which the pipeline embeds from the study's calibration
+  # (calibrated_by, its gate.parquet: the rows of the condition's class and exact angle).
+  dart_gated:
+    description: DART with its speed gate (pass / reshape / refuse at the latch), neutral ground action
+    action: neutral
+    airborne: dart
+    speed_gate: true
+  dart_s_gated:
+    description: DART-S joint behind the DART speed gate (a refusal stops before the selector is asked)
+    action: selector
+    airborne: dart
+    speed_gate: true
+    params:
+      selector: {variant: joint, delta_angle_deg: 0.5, delta_speed_mps: 0.2, n_min_mps2: 2.0}
   dart_s_outcome_only:
     description: DART-S factorial arm, outcome evidence only (no reachability screen)
     action: selector

@@ -116,6 +116,7 @@ claims:
     claim: the selector passes through, refuses and prepares as specified
     paper: 30/30 decisions; 30/30 stopped (median margin 7.3 m); prepare 28/30 vs reference 0/115
     contrasts: []
+    summary: {kind: selector_execution}
   - id: selector_lead_time
     section: Sec. V-C, Table I (selector timing)
     claim: a 2.0 s latch lead lets the preset finish before the fillet more often than 0.8 s

@@ -16,8 +16,9 @@ judged at the paper's condition (``contrasts``) and at the located one separatel
 and the located condition", else the verdict of the paper's condition ("not reproduced",
 ...). A located contrast whose stage 1 found no point is present but did not run.
 
-A claim with a ``summary`` (static authority, hard-limit audit) is "descriptive only" when
-the profile has the runs it summarises, else "not run in this profile".
+A claim with a ``summary`` (static authority, hard-limit audit, selector execution) is
+"descriptive only" when the profile has the runs it summarises (for selector execution:
+runs of a speed-gated arm, ``pipeline.report.execution``), else "not run in this profile".
 """
 
 import math
@@ -29,6 +30,7 @@ from pipeline import protocol as protocol_loader
 from pipeline.errors import ProtocolError
 from pipeline.report.contrasts import arm_counts, contrast_text
 from pipeline.report.document import cell
+from pipeline.report.execution import ours as execution_ours
 
 PAPER_FILE = "paper.yaml"
 REPRODUCED, NOT_REPRODUCED = "reproduced", "not reproduced"
@@ -155,6 +157,16 @@ def hard_limit_ours(summary: dict, runs: dict[str, pd.DataFrame]) -> str | None:
             f"200 rad/s ({', '.join(summary['airborne'])} airborne law)")
 
 
+def summary_ours(summary: dict, runs: dict[str, pd.DataFrame],
+                 static: dict[str, pd.DataFrame]) -> str | None:
+    """Our numbers of a ``summary`` claim, by its kind (None: the profile lacks its runs)."""
+    if summary["kind"] == "static_authority":
+        return static_ours(summary, static)
+    if summary["kind"] == "hard_limit_audit":
+        return hard_limit_ours(summary, runs)
+    return execution_ours(runs)
+
+
 def _rows_of(effects: pd.DataFrame, ids: list[str]) -> pd.DataFrame:
     """The effects rows of the listed contrasts present in this profile."""
     return effects[effects["id"].isin(ids)] if not effects.empty else effects
@@ -167,8 +179,7 @@ def claims_table(protocol, effects: pd.DataFrame, runs: dict[str, pd.DataFrame],
     for claim in paper_claims(protocol):
         summary = claim.get("summary")
         if summary:
-            ours = (static_ours(summary, static) if summary["kind"] == "static_authority"
-                    else hard_limit_ours(summary, runs))
+            ours = summary_ours(summary, runs, static)
             result = DESCRIPTIVE if ours else NOT_RUN
         else:
             paper_rows = _rows_of(effects, claim["contrasts"])

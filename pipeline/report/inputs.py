@@ -1,5 +1,5 @@
-"""Inputs of the report: run, effects, boundary, decisions and perturbation-audit tables,
-traces, and the condition table.
+"""Inputs of the report: run, effects, boundary, decisions, gate and perturbation-audit
+tables, traces, and the condition table.
 
 Every Parquet file is refused unless it carries the frozen protocol hash
 (``pipeline.tables.check_same_protocol``).
@@ -11,7 +11,7 @@ from pathlib import Path
 import pandas as pd
 import pyarrow.parquet as pq
 
-from pipeline import layout, tables
+from pipeline import calibration, embedding, gatetable, layout, tables
 
 
 @dataclass(frozen=True)
@@ -72,6 +72,32 @@ def load_decisions(protocol) -> dict[str, SelectorDecisions]:
                  layout.STUDY_DECISIONS.format(study=study_id)]
         prov = {p: tables.check_same_protocol(Path(p), protocol) for p in paths}
         out[study_id] = SelectorDecisions(pq.read_table(paths[1]).to_pandas(), prov)
+    return out
+
+
+@dataclass(frozen=True)
+class GateTable:
+    """The gate.parquet a study with a speed-gated arm embedded: its calibration study, the
+    table, and the study's condition points (``profile_class``, ``angle_deg``)."""
+
+    calibration: str
+    frame: pd.DataFrame
+    points: pd.DataFrame
+
+
+def load_gates(protocol) -> dict[str, GateTable]:
+    """The gate table of every study with a speed-gated arm, in profile order."""
+    out = {}
+    for study_id in protocol.calibrated_studies:
+        if gatetable.TABLE not in embedding.embedded_tables(protocol, study_id):
+            continue
+        calibration_id = protocol.studies[study_id]["calibrated_by"]
+        classes = protocol.studies[calibration_id]["calibration"]["profile_classes"]
+        path = Path(layout.CALIBRATION_TABLE.format(study=calibration_id,
+                                                    table=gatetable.TABLE))
+        points = pd.DataFrame([calibration.point(protocol, classes, c)
+                               for c in protocol.studies[study_id]["conditions"]])
+        out[study_id] = GateTable(calibration_id, read_checked(path, protocol), points)
     return out
 
 

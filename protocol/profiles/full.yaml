@@ -8,8 +8,9 @@ description: >
   35 deg speed ladder, the timing sweep, confirmation and confirmatory study at 11.5 m/s, the
   21-point tabletop calibration, boundary confirmation with landing loads, the 35/16
   factorial, washboard, held-out interpolation, the 20 deg kicker mechanism ladders (R = 35
-  m, held-out R = 22 m, 2 x 2 radius x arc), guard ablation, the physics-option ablation
-  and the stage-1 boundary scan.
+  m, held-out R = 22 m, 2 x 2 radius x arc), guard ablation, the physics-option ablation,
+  the stage-1 boundary scan and the selector execution (speed gate) study on its own
+  calibration.
 studies: [static_authority, first_contact_35_13, post_touchdown_35_13, calibration_tabletop,
           dart_s_35_13,
           static_authority_8x3, stroke_r10_20_13, stroke_r20_20_13, ends_20_13, ends_35_13,
@@ -20,7 +21,8 @@ studies: [static_authority, first_contact_35_13, post_touchdown_35_13, calibrati
           held_out_interpolation,
           kicker_r35_ladder, kicker_r22_ladder, kicker_2x2, guard_ablation_40_13,
           ablation_all_on, ablation_no_aero, ablation_no_wheel_drag, ablation_no_motor,
-          ablation_no_tyre, boundary_scan_stage1, boundary_40_13, selector_lead_35_13]
+          ablation_no_tyre, boundary_scan_stage1, boundary_40_13, selector_lead_35_13,
+          calibration_gate, selector_execution]
 claims: [first_contact, post_touchdown, dart_s,
          stroke_r10, stroke_r20, ends_20, ends_35, robust_mass_lo, robust_mass_hi,
          robust_cog_fwd, cross_geometry_takeoff, cross_geometry_landing,

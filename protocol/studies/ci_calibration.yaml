@@ -13,6 +13,10 @@ physics_dt_s: 0.001
 calibration:
   profile_classes: {tabletop_20: ci_tabletop_r1}
   outcome_rule: {min_success_difference: 0, min_preset_rate: 0.0}
+  # the speed gate's table for ci_gate (ours): every DART run lands the post-touchdown
+  # criterion here, so a point is feasible iff all its DART runs also land within 10 deg of
+  # the landing surface's pitch (the terrain-matched pitch DART tracks)
+  gate_rule: {min_success_rate: 1.0, max_landing_pitch_error_deg: 10.0}
   # the perturbation audit with ci_selector's DART-S arm (delta_angle 0, delta_speed 0.1,
   # radii 0.75) on a 3 x 3 grid of estimate errors (ours), so the ci run builds the stage
   perturbation_audit:

@@ -79,7 +79,8 @@ def test_calibration_point_needs_a_ramp_angle(protocol_dir):
 @pytest.mark.parametrize(("change", "field", "rule"), [
     (lambda d: d.pop("calibrated_by"), "calibrated_by", "required: the study has a selector arm"),
     (lambda d: d.update(calibrated_by="ci_jump"), "calibrated_by", "unknown calibration study"),
-    (lambda d: d["arms"].pop(1), "calibrated_by", "the study has no selector arm"),
+    (lambda d: d["arms"].pop(1), "calibrated_by",
+     "the study has no selector or speed-gated arm"),
     (lambda d: d["conditions"][0].update(terrain="tabletop_35", terrain_overrides={}),
      "conditions[0].terrain", "terrain has no profile class"),
     (lambda d: d["arms"][1]["params"]["selector"].update(delta_speed_mps=-1),

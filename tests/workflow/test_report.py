@@ -74,6 +74,27 @@ def test_selector_decisions_section_for_ci_selector(ci_run):
         assert f"| ci_calibration | {table} | {digest} |" in section
 
 
+def test_selector_execution_section_for_ci_gate(ci_run):
+    section = _section((ci_run / layout.REPORT).read_text(), "Selector execution")
+    tables = {p.name for p in (ci_run / layout.REPORT_TABLES).glob("*.tex")}
+    assert {"execution_ci_gate.tex", "execution_gate_ci_gate.tex"} <= tables
+    runs = pq.read_table(ci_run / layout.STUDY_RUNS.format(study="ci_gate")).to_pandas()
+    assert {"action_executed", "gate_decision", "stop_margin_m",
+            "preset_done_before_fillet"} <= set(runs.columns)
+    for arm in ("dart_gated", "dart_s_gated"):
+        refused = runs[(runs["arm"] == arm) & (runs["condition"] == "a20_r1_v7_5")]
+        median = f"{refused['stop_margin_m'].median():.2f}"
+        assert (f"| a20_r1_v7_5 | {arm} | 2 | 2/2 | 0 | 0 | 2 | 2/2 | {median} |"
+                in section), arm
+        assert f"| a20_r1_v8_5 | {arm} | 2 | 2/2 | 2 | 0 | 0 | 0/0 |" in section, arm
+    assert "| ci_tabletop_r1 | 20 | 7.5 | 0 | 2 | 0 | False |" in section
+    assert "| ci_tabletop_r1 | 20 | 8.5 | 2 | 2 | 1 | True |" in section
+    claims_md = _section((ci_run / layout.REPORT).read_text(), "Paper claims")
+    row = next(line for line in claims_md.splitlines() if line.startswith("| selector_execution"))
+    assert "ci_gate/a20_r1_v7_5/dart_gated: 2/2 decisions" in row
+    assert row.rstrip().endswith(f"| {claims.DESCRIPTIVE} |")
+
+
 def test_perturbation_audit_section_for_ci_calibration(ci_run):
     path = ci_run / layout.STUDY_PERTURBATION.format(study="ci_calibration")
     audit = pq.read_table(path).to_pandas()

@@ -12,7 +12,7 @@ from pathlib import Path
 import pyarrow.parquet as pq
 import pytest
 
-from pipeline import boundary, calibration, layout, located, protocol, stage2
+from pipeline import boundary, calibration, gatetable, layout, located, protocol, stage2
 from pipeline import replays as replays_mod
 from pipeline.provenance import read_provenance, write_table
 from sim.control.latch import selector_columns
@@ -57,9 +57,9 @@ def test_outputs_exist_and_carry_the_frozen_hash(ci_run):
     expected |= {template.format(study=s) for s in studies
                  for template in (layout.STUDY_RUNS, layout.STUDY_EFFECTS)}
     expected |= {layout.CALIBRATION_TABLE.format(study="ci_calibration", table=t)
-                 for t in calibration.TABLES}
-    expected |= {layout.STUDY_DECISIONS.format(study="ci_selector"),
-                 layout.STUDY_PERTURBATION.format(study="ci_calibration")}
+                 for t in (*calibration.TABLES, gatetable.TABLE)}
+    expected |= {layout.STUDY_DECISIONS.format(study=s) for s in ("ci_selector", "ci_gate")}
+    expected |= {layout.STUDY_PERTURBATION.format(study="ci_calibration")}
     expected |= {layout.STUDY_BOUNDARY.format(study=s)
                  for s in _protocol(ci_run).boundary_studies}
     assert {str(p) for p in parquet_files(ci_run)} == expected
@@ -185,12 +185,12 @@ def test_a_stage1_result_without_its_lock_entry_is_refused(ci_run, tmp_path):
     assert "delete it to redo the selection and lock" in done.stderr + done.stdout
 
 
-def _selector_outputs(workdir):
-    """Every output of the ci selector study: specs, session files, study tables."""
-    study = _protocol(workdir).studies["ci_selector"]
+def _selector_outputs(workdir, study_id="ci_selector"):
+    """Every output of a ci selector study: specs, session files, study tables."""
+    study = _protocol(workdir).studies[study_id]
     paths = [p for template in (layout.SPEC, layout.SESSION_RUNS, layout.SESSION_TRACE)
-             for p in layout.session_paths(template, "ci_selector", study)]
-    return paths + [t.format(study="ci_selector") for t in
+             for p in layout.session_paths(template, study_id, study)]
+    return paths + [t.format(study=study_id) for t in
                     (layout.STUDY_RUNS, layout.STUDY_EFFECTS, layout.STUDY_DECISIONS)]
 
 
@@ -220,6 +220,21 @@ def test_calibration_tables_are_built_and_their_hashes_reach_every_selector_outp
     assert read_provenance(audit)["calibration"] == expected
     jump = read_provenance(ci_run / layout.STUDY_RUNS.format(study="ci_jump"))
     assert "calibration" not in jump
+    # the speed gate's table: built from the DART arm, its hash and rows in ci_gate
+    path = ci_run / layout.CALIBRATION_TABLE.format(study="ci_calibration",
+                                                    table=gatetable.TABLE)
+    gate, prov = pq.read_table(path).to_pandas(), read_provenance(path)
+    assert prov["table_sha256"] == calibration.digest(gate)
+    assert list(gate["entry_speed_mps"]) == [7.5, 8.5] and set(gate["n_dart"]) == {2}
+    gated = {**expected, "sha256": {**hashes, gatetable.TABLE: prov["table_sha256"]}}
+    for out in _selector_outputs(ci_run, "ci_gate"):
+        if out.endswith(".json"):
+            spec = json.loads((ci_run / out).read_text())
+            assert spec["provenance"]["calibration"] == gated, out
+            assert {str(r["controller"]["params"]["gate_table"]) for r in spec["runs"]} == \
+                {str(gatetable.gate_rows(calibration.records(gate), "ci_tabletop_r1", 20.0))}
+        else:
+            assert read_provenance(ci_run / out)["calibration"] == gated, out
 
 
 def test_decisions_have_one_row_per_selector_request(ci_run):
@@ -254,10 +269,12 @@ def test_changed_calibration_table_reruns_only_the_selector_study_and_audit(ci_r
     replays = [replays_mod.path_of(e) for e in replays_mod.entries(_protocol(workdir))
                if e["study"] == "ci_selector"]
     assert replays
-    # and the calibration's perturbation audit, a query stage over its tables
+    # and the calibration's perturbation audit, a query stage over its tables; ci_gate's
+    # DART-S arm embeds the calmap too (its gate table is built from the runs, unchanged)
     audit = layout.STUDY_PERTURBATION.format(study="ci_calibration")
     assert {p for p in changed if not p.is_relative_to(layout.REPORT_DIR)} == \
-        {Path(p) for p in [*_selector_outputs(workdir), *replays, audit]}
+        {Path(p) for p in [*_selector_outputs(workdir), *_selector_outputs(workdir, "ci_gate"),
+                           *replays, audit]}
     spec = json.loads((workdir / _selector_outputs(workdir)[0]).read_text())
     assert spec["provenance"]["calibration"]["sha256"]["calmap"] == calibration.digest(frame)
 

@@ -1,6 +1,8 @@
 """Calibration: calmap.parquet, outcome.parquet and baseline.parquet of each calibration
-study, built together from its run table (docs/selector.md section 7). The session specs
-of the studies it calibrates depend on them (sessions.smk, ``calibration_inputs``)."""
+study, built together from its run table (docs/selector.md section 7), and gate.parquet
+(the DART speed gate's table, pipeline/gatetable.py) of each with a gate_rule. The session
+specs of the studies it calibrates depend on the tables they embed (sessions.smk,
+``calibration_inputs``)."""
 
 
 rule calibration_tables:
@@ -27,3 +29,26 @@ rule calibration_tables:
     shell:
         "{params.python} -m pipeline calibrate --profile {params.profile}"
         " --study {wildcards.study} --runs {input.runs} {params.outputs} > {log} 2>&1"
+
+
+rule gate_table:
+    input:
+        CHECK,
+        runs=layout.STUDY_RUNS,
+        code=PIPELINE_CODE,
+    output:
+        layout.CALIBRATION_TABLE.replace("{table}", gatetable.TABLE),
+    params:
+        python=PYTHON,
+        profile=PROFILE,
+    log:
+        log_file("gatetable", "{study}"),
+    wildcard_constraints:
+        study=one_of(PROTOCOL.gate_studies),
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    shell:
+        "{params.python} -m pipeline gatetable --profile {params.profile}"
+        " --study {wildcards.study} --runs {input.runs} --out {output} > {log} 2>&1"

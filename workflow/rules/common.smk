@@ -8,7 +8,8 @@ from pathlib import Path
 
 from snakemake.exceptions import WorkflowError
 
-from pipeline import calibration, layout, located, provenance, replays
+from pipeline import (calibration, embedding, gatetable, layout, located, provenance,
+                      replays)
 
 # Jobs run with the Python of the environment running Snakemake (the venv of `make run`),
 # named by its prefix so that `snakemake`, `python -m snakemake` and `.venv/bin/python3`
@@ -91,12 +92,14 @@ def one_of(ids):
 
 
 def calibration_inputs(wildcards):
-    """Input function: the calibration tables a selector study's session specs embed
-    (none for a study without a selector arm)."""
+    """Input function: the calibration tables a calibrated study's session specs embed
+    (calmap, outcome, baseline for selector arms, gate for speed-gated arms; none for a
+    study without either)."""
     calibration_id = PROTOCOL.studies[wildcards.study].get("calibrated_by")
     if calibration_id is None:
         return []
-    return expand(layout.CALIBRATION_TABLE, study=calibration_id, table=calibration.TABLES)
+    return expand(layout.CALIBRATION_TABLE, study=calibration_id,
+                  table=embedding.embedded_tables(PROTOCOL, wildcards.study))
 
 
 def replay_spec(wildcards):
@@ -126,6 +129,7 @@ REPORT_TABLE_KINDS = (
     ("selector_calibration_", "Selector decisions", "-"),
     ("selector_", "Selector decisions", "-"),
     ("perturbation_", "Selector perturbation audit", "Sec. V"),
+    ("execution_", "Selector execution", "Table I"),
 )
 
 

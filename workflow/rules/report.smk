@@ -15,6 +15,8 @@ rule report:
         effects=expand(layout.STUDY_EFFECTS, study=list(PROTOCOL.studies)),
         boundary=expand(layout.STUDY_BOUNDARY, study=PROTOCOL.boundary_studies),
         decisions=expand(layout.STUDY_DECISIONS, study=PROTOCOL.selector_studies),
+        gate=expand(layout.CALIBRATION_TABLE, study=PROTOCOL.gate_studies,
+                    table=gatetable.TABLE),
         perturbation=expand(layout.STUDY_PERTURBATION, study=PROTOCOL.perturbation_studies),
         replays=REPLAYS,
         code=ANALYSIS_CODE + PIPELINE_CODE + REPORT_CODE,

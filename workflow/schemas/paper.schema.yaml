@@ -62,5 +62,14 @@ properties:
                   type: array
                   minItems: 1
                   items: {enum: [none, dart, dart_unguarded]}
+            - type: object
+              additionalProperties: false
+              required: [kind]
+              description: >
+                the speed gate's decisions, refusal stops (stop margin) and presets
+                prepared before the fillet per condition and speed-gated arm
+                (pipeline/report/execution.py)
+              properties:
+                kind: {const: selector_execution}
       if: {required: [summary]}
       then: {properties: {contrasts: {maxItems: 0}}}

@@ -62,6 +62,19 @@ properties:
         properties:
           min_success_difference: {type: integer}
           min_preset_rate: {type: number, minimum: 0, maximum: 1}
+      gate_rule:
+        type: object
+        additionalProperties: false
+        required: [min_success_rate]
+        description: >
+          Makes the study also yield gate.parquet, the DART speed gate's table (paper Sec.
+          III-C; docs/pipeline.md section 1): a calibration point is feasible iff at least
+          min_success_rate of its DART-arm runs land (post-touchdown criterion) and, if
+          max_landing_pitch_error_deg is given, first-contact pitch within that many
+          degrees of the landing surface's (theta_surf). Both thresholds are ours.
+        properties:
+          min_success_rate: {type: number, minimum: 0, maximum: 1}
+          max_landing_pitch_error_deg: {type: number, exclusiveMinimum: 0}
       perturbation_audit:
         type: object
         additionalProperties: false
@@ -105,7 +118,8 @@ properties:
     $ref: "#/$defs/id"
     description: >
       the calibration study (of the same profile) whose tables the study's selector arms
-      embed; required exactly when the study has an arm whose controller is a selector
+      (calmap, outcome, baseline) and speed-gated arms (gate) embed; required exactly when
+      the study has an arm whose controller is a selector or has speed_gate true
   conditions:
     type: array
     minItems: 1
