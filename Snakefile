@@ -46,6 +46,7 @@ localrules:
     effects,
     decisions,
     perturbation_audit,
+    branch_fidelity,
     boundary_select,
     report,
 
@@ -70,5 +71,6 @@ rule all:
                table=calibration.TABLES),
         expand(layout.STUDY_DECISIONS, study=PROTOCOL.selector_studies),
         expand(layout.STUDY_PERTURBATION, study=PROTOCOL.perturbation_studies),
+        expand(layout.STUDY_BRANCH_FIDELITY, study=PROTOCOL.branch_fidelity_studies),
         expand(layout.STUDY_BOUNDARY, study=PROTOCOL.boundary_studies),
         ],

@@ -14,6 +14,8 @@
                                --out results/S/boundary.parquet
     python -m pipeline perturbation --profile P --study S
                                --out results/S/perturbation.parquet
+    python -m pipeline branch-fidelity --profile P --study S
+                               --out results/S/branch_fidelity.parquet
     python -m pipeline replay  --profile P --study S --condition C --session N --pair P
                                --spec F.json --runs results/S/runs.parquet --out F.png
     python -m pipeline report  --profile P --out results/report
@@ -32,6 +34,7 @@ import pyarrow.parquet as pq
 
 from pipeline import (
     boundary,
+    branch_fidelity,
     calibration,
     design,
     embedding,
@@ -191,6 +194,23 @@ def cmd_perturbation(args) -> None:
         proto, study=args.study, calibration=entry, perturbation_audit=block))
 
 
+def cmd_branch_fidelity(args) -> None:
+    """Write branch_fidelity.parquet of a calibration study: the selector branch-fidelity
+    audit, one row per query of the suite (expected against observed branch)."""
+    proto = _frozen(args)
+    if args.study not in proto.branch_fidelity_studies:
+        raise ProtocolError(proto.path(f"studies/{args.study}.yaml"),
+                            f"calibration.{branch_fidelity.KEY}", "no branch-fidelity audit",
+                            f"'{args.study}' is not a calibration study with an audit block")
+    rows, entry = embedding.load_tables(proto, args.study)
+    block = perturbation.audit_block(proto, args.study, branch_fidelity.KEY)
+    points = perturbation.audit_points(proto, args.study, rows, branch_fidelity.KEY)
+    frame = branch_fidelity.audit(branch_fidelity.suite(points, block["boundary_inset"]))
+    provenance.write_table(frame, args.out, provenance.make(
+        proto, study=args.study, calibration=entry, branch_fidelity=block,
+        outcome_eligible=branch_fidelity.eligible_rows(rows["outcome"])))
+
+
 def cmd_replay(args) -> None:
     """Re-simulate one replay of the profile, verify it against the record, draw it."""
     from pipeline import replays
@@ -225,6 +245,7 @@ def parser() -> argparse.ArgumentParser:
                 ("decisions", cmd_decisions, ("study", "runs")),
                 ("boundary", cmd_boundary, ("study", "runs")),
                 ("perturbation", cmd_perturbation, ("study",)),
+                ("branch-fidelity", cmd_branch_fidelity, ("study",)),
                 ("replay", cmd_replay, ("study", "condition", "session", "pair", "spec",
                                         "runs")),
                 ("report", cmd_report, ()))

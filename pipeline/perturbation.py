@@ -94,23 +94,25 @@ class QueryDecision:
     reason: str
 
 
-def audit_block(protocol, study_id: str) -> dict:
-    """The ``calibration.perturbation_audit`` block of a calibration study."""
-    return protocol.studies[study_id]["calibration"]["perturbation_audit"]
+def audit_block(protocol, study_id: str, key: str = "perturbation_audit") -> dict:
+    """The ``calibration.<key>`` block of a calibration study (default the perturbation
+    audit's; ``branch_fidelity`` for pipeline/branch_fidelity.py)."""
+    return protocol.studies[study_id]["calibration"][key]
 
 
 def _run_spec(protocol, study_id: str, condition: dict, cls: str,
-              rows_by_table: dict[str, list[dict]]) -> dict:
+              rows_by_table: dict[str, list[dict]], key: str) -> dict:
     """The run spec of an audited selector run at a calibration condition (as
-    ``expand.controller_of`` builds a selector arm's, with the audit's controller)."""
+    ``expand.controller_of`` builds a selector arm's, with the controller of the audit
+    block ``calibration.<key>``)."""
     study = protocol.studies[study_id]
-    block = audit_block(protocol, study_id)
+    block = audit_block(protocol, study_id, key)
     named = protocol.controllers[block["controller"]]
     params = platform.deep_merge(named.get("params", {}), block.get("params", {}))
     params["selector"] = embedding.completed(
         params["selector"], cls, rows_by_table, study_id,
         f"condition '{condition['id']}' of study '{study_id}'")
-    return {"run_id": f"{study_id}/{condition['id']}/perturbation_audit",
+    return {"run_id": f"{study_id}/{condition['id']}/{key}",
             "terrain": platform.resolve_terrain(protocol.terrain, condition["terrain"],
                                                 condition.get("terrain_overrides")),
             "entry_speed_mps": condition["entry_speed_mps"],
@@ -120,10 +122,11 @@ def _run_spec(protocol, study_id: str, condition: dict, cls: str,
                                                 study.get("vehicle_overrides"))}
 
 
-def audit_points(protocol, study_id: str,
-                 rows_by_table: dict[str, list[dict]]) -> tuple[AuditPoint, ...]:
+def audit_points(protocol, study_id: str, rows_by_table: dict[str, list[dict]],
+                 key: str = "perturbation_audit") -> tuple[AuditPoint, ...]:
     """Every condition of calibration study ``study_id`` as an :class:`AuditPoint`, with
-    the study's tables as row lists (``calibration.records`` of each Parquet).
+    the study's tables as row lists (``calibration.records`` of each Parquet) and the
+    selector of the audit block ``calibration.<key>``.
 
     The latch state is the one ``sim.run`` builds at a run's latch, reduced to what
     ``latch.decide`` reads: the terrain's ramp angle, lip radius (None on a tabletop),
@@ -140,7 +143,7 @@ def audit_points(protocol, study_id: str,
     for condition in study["conditions"]:
         point = calibration.point(protocol, classes, condition)
         spec = parse_run_spec(_run_spec(protocol, study_id, condition,
-                                        point["profile_class"], rows_by_table))
+                                        point["profile_class"], rows_by_table, key))
         ter, nan = spec.terrain, math.nan
         latch = LatchState(
             t_s=nan, x_m=nan, speed_mps=spec.entry_speed_mps,

@@ -176,6 +176,13 @@ class Protocol:
                 if "perturbation_audit" in self.studies[s]["calibration"]]
 
     @property
+    def branch_fidelity_studies(self) -> list[str]:
+        """Selected calibration studies that declare a selector branch-fidelity audit
+        (``calibration.branch_fidelity``), in profile order."""
+        return [s for s in self.calibration_studies
+                if "branch_fidelity" in self.studies[s]["calibration"]]
+
+    @property
     def selector_studies(self) -> list[str]:
         """Selected studies whose selector arms embed a calibration (``calibrated_by``)."""
         return [s for s, doc in self.studies.items() if "calibrated_by" in doc]

@@ -301,20 +301,16 @@ def _check_merged_selector(protocol, controller: str, params: dict, file: str,
 
 
 ESTIMATE_OFFSETS = ("angle_estimate_offset_deg", "speed_estimate_offset_mps")
-"""Selector keys the perturbation audit's grid sets (docs/selector.md section 6)."""
+"""Selector keys the perturbation audit's grid and the branch-fidelity suite set
+(docs/selector.md section 6)."""
 
 
-def check_perturbation_audit(protocol, study_id: str) -> None:
-    """A calibration study's ``calibration.perturbation_audit``: a selector controller
-    without the speed gate (the audit's planned speed is the calibration point's), whose
-    params merged with the block's still satisfy the selector schema and leave the
-    estimate offsets to the grid."""
-    rel = f"studies/{study_id}.yaml"
-    file = protocol.path(rel)
-    block = protocol.documents[rel]["calibration"].get("perturbation_audit")
-    if block is None:
-        return
-    where = "calibration.perturbation_audit"
+def _check_audited_selector(protocol, block: dict, file, where: str, offsets_rule: str
+                            ) -> dict:
+    """An audit block's controller: it exists, is a selector without the speed gate (the
+    audit's planned speed is the calibration point's), its params merged with the block's
+    satisfy the selector schema and leave the estimate offsets to the audit. Returns the
+    merged ``params.selector``."""
     name = block["controller"]
     controller = protocol.controllers.get(name)
     if controller is None:
@@ -333,8 +329,42 @@ def check_perturbation_audit(protocol, study_id: str) -> None:
     for key in ESTIMATE_OFFSETS:
         if key in selector:
             field = f"{where}.params.selector.{key}" if key in own else f"{where}.controller"
-            raise ProtocolError(file, field, "the audit grid sets the estimate offsets",
+            raise ProtocolError(file, field, offsets_rule,
                                 f"'{key}' is set (controller '{name}'); remove it")
+    return selector
+
+
+def check_perturbation_audit(protocol, study_id: str) -> None:
+    """A calibration study's ``calibration.perturbation_audit``: an audited selector
+    (:func:`_check_audited_selector`) whose estimate offsets the grid sets."""
+    rel = f"studies/{study_id}.yaml"
+    block = protocol.documents[rel]["calibration"].get("perturbation_audit")
+    if block is not None:
+        _check_audited_selector(protocol, block, protocol.path(rel),
+                                "calibration.perturbation_audit",
+                                "the audit grid sets the estimate offsets")
+
+
+def check_branch_fidelity(protocol, study_id: str) -> None:
+    """A calibration study's ``calibration.branch_fidelity``: an audited selector
+    (:func:`_check_audited_selector`) whose estimate offsets the query suite sets, of
+    variant ``joint`` (pipeline/branch_spec.py states the joint rule: outcome evidence and
+    interval transition)."""
+    rel = f"studies/{study_id}.yaml"
+    file = protocol.path(rel)
+    block = protocol.documents[rel]["calibration"].get("branch_fidelity")
+    if block is None:
+        return
+    where = "calibration.branch_fidelity"
+    selector = _check_audited_selector(protocol, block, file, where,
+                                       "the query suite sets the estimate offsets")
+    if selector["variant"] != "joint":
+        own = block.get("params", {}).get("selector", {})
+        field = f"{where}.params.selector.variant" if "variant" in own else f"{where}.controller"
+        raise ProtocolError(file, field, "the branch specification is the joint selector's",
+                            f"variant '{selector['variant']}' (controller "
+                            f"'{block['controller']}'); pipeline/branch_spec.py states the "
+                            "joint rule only")
 
 
 def check_boundary(protocol, study_id: str) -> None:
@@ -508,6 +538,7 @@ def check(protocol) -> None:
     for study_id in protocol.calibration_studies:
         check_calibration(protocol, study_id)
         check_perturbation_audit(protocol, study_id)
+        check_branch_fidelity(protocol, study_id)
     for study_id in protocol.profile_doc["studies"]:
         check_selector_study(protocol, study_id)
     for study_id in protocol.boundary_studies:

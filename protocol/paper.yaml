@@ -116,6 +116,12 @@ claims:
     claim: the selector passes through, refuses and prepares as specified
     paper: 30/30 decisions; 30/30 stopped (median margin 7.3 m); prepare 28/30 vs reference 0/115
     contrasts: []
+  - id: branch_fidelity
+    section: Sec. V (after Table I)
+    claim: the prespecified selector executes its positive interpolation, negative and uncertainty-boundary branches as specified
+    paper: 48/48 positive interpolation, 24/24 negative and 24/24 uncertainty-boundary branches as specified; realized interval audit accepts 42/48 positive selected actions
+    contrasts: []
+    summary: {kind: branch_fidelity}
   - id: selector_lead_time
     section: Sec. V-C, Table I (selector timing)
     claim: a 2.0 s latch lead lets the preset finish before the fillet more often than 0.8 s

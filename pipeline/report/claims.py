@@ -16,15 +16,18 @@ judged at the paper's condition (``contrasts``) and at the located one separatel
 and the located condition", else the verdict of the paper's condition ("not reproduced",
 ...). A located contrast whose stage 1 found no point is present but did not run.
 
-A claim with a ``summary`` (static authority, hard-limit audit) is "descriptive only" when
-the profile has the runs it summarises, else "not run in this profile".
+A claim with a ``summary`` (static authority, hard-limit audit, branch fidelity) is
+"descriptive only" when the profile has the runs or the audit it summarises, else "not run
+in this profile".
 """
 
 import math
+from collections.abc import Mapping
 from pathlib import Path
 
 import pandas as pd
 
+from pipeline import branch_fidelity
 from pipeline import protocol as protocol_loader
 from pipeline.errors import ProtocolError
 from pipeline.report.contrasts import arm_counts, contrast_text
@@ -155,20 +158,42 @@ def hard_limit_ours(summary: dict, runs: dict[str, pd.DataFrame]) -> str | None:
             f"200 rad/s ({', '.join(summary['airborne'])} airborne law)")
 
 
+def branch_fidelity_ours(fidelity: Mapping) -> str | None:
+    """Per audited calibration study: matched/queries of each branch category
+    (``branch_fidelity.categories``) and the undecided queries."""
+    parts = []
+    for study_id, data in fidelity.items():
+        cats = ", ".join(f"{c.name} {c.matched}/{c.queries}"
+                         for c in branch_fidelity.categories(data.frame))
+        undecided = int((~data.frame["decided"]).sum())
+        parts.append(f"{study_id}: {cats} as specified ({undecided} undecided)")
+    return "; ".join(parts) or None
+
+
+def _summary_ours(summary: dict, runs, static, fidelity) -> str | None:
+    """Our numbers of a ``summary`` claim, by its kind."""
+    if summary["kind"] == "static_authority":
+        return static_ours(summary, static)
+    if summary["kind"] == "branch_fidelity":
+        return branch_fidelity_ours(fidelity)
+    return hard_limit_ours(summary, runs)
+
+
 def _rows_of(effects: pd.DataFrame, ids: list[str]) -> pd.DataFrame:
     """The effects rows of the listed contrasts present in this profile."""
     return effects[effects["id"].isin(ids)] if not effects.empty else effects
 
 
 def claims_table(protocol, effects: pd.DataFrame, runs: dict[str, pd.DataFrame],
-                 static: dict[str, pd.DataFrame]) -> pd.DataFrame:
-    """One row per paper claim: section, claim, paper, contrasts, ours, verdict."""
+                 static: dict[str, pd.DataFrame], fidelity: Mapping | None = None
+                 ) -> pd.DataFrame:
+    """One row per paper claim: section, claim, paper, contrasts, ours, verdict
+    (``fidelity``: the branch-fidelity audits, ``inputs.load_branch_fidelity``)."""
     rows = []
     for claim in paper_claims(protocol):
         summary = claim.get("summary")
         if summary:
-            ours = (static_ours(summary, static) if summary["kind"] == "static_authority"
-                    else hard_limit_ours(summary, runs))
+            ours = _summary_ours(summary, runs, static, fidelity or {})
             result = DESCRIPTIVE if ours else NOT_RUN
         else:
             paper_rows = _rows_of(effects, claim["contrasts"])

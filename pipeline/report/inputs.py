@@ -1,5 +1,5 @@
-"""Inputs of the report: run, effects, boundary, decisions and perturbation-audit tables,
-traces, and the condition table.
+"""Inputs of the report: run, effects, boundary, decisions, perturbation-audit and
+branch-fidelity tables, traces, and the condition table.
 
 Every Parquet file is refused unless it carries the frozen protocol hash
 (``pipeline.tables.check_same_protocol``).
@@ -91,6 +91,26 @@ def load_perturbation(protocol) -> dict[str, PerturbationAudit]:
         path = Path(layout.STUDY_PERTURBATION.format(study=study_id))
         prov = tables.check_same_protocol(path, protocol)
         out[study_id] = PerturbationAudit(pq.read_table(path).to_pandas(), prov)
+    return out
+
+
+@dataclass(frozen=True)
+class BranchFidelity:
+    """branch_fidelity.parquet of one calibration study and its provenance (the audit
+    block, the calibration tables' hashes and the count of eligible outcome rows)."""
+
+    frame: pd.DataFrame
+    provenance: dict
+
+
+def load_branch_fidelity(protocol) -> dict[str, BranchFidelity]:
+    """branch_fidelity.parquet of every calibration study with the audit, in profile
+    order."""
+    out = {}
+    for study_id in protocol.branch_fidelity_studies:
+        path = Path(layout.STUDY_BRANCH_FIDELITY.format(study=study_id))
+        prov = tables.check_same_protocol(path, protocol)
+        out[study_id] = BranchFidelity(pq.read_table(path).to_pandas(), prov)
     return out
 
 

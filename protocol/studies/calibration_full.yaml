@@ -32,6 +32,13 @@ calibration:
     angle_error_deg: [-2.5, -2.0, -1.5, -1.0, -0.5, 0.0, 0.5, 1.0, 1.5, 2.0, 2.5]
     speed_error_mps: [-0.35, -0.3, -0.25, -0.2, -0.15, -0.1, -0.05, 0.0, 0.05, 0.1, 0.15,
                       0.2, 0.25, 0.3, 0.35]
+  # Selector branch-fidelity audit (pipeline/branch_fidelity.py): the dart_s decision at
+  # the suite's queries (15 speed midpoints, the 21 points, 4 boundary queries half the
+  # bound inside the support-box edges) against the branch the tables specify; our rules
+  # (the paper gives 48 positive, 24 negative and 24 boundary branches, not their placement).
+  branch_fidelity:
+    controller: dart_s
+    boundary_inset: 0.5
 conditions:
   - {id: a35_v10, terrain: tabletop_35, entry_speed_mps: 10.0}
   - {id: a35_v11, terrain: tabletop_35, entry_speed_mps: 11.0}

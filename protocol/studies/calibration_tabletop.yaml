@@ -33,6 +33,15 @@ calibration:
     angle_error_deg: [-2.5, -2.0, -1.5, -1.0, -0.5, 0.0, 0.5, 1.0, 1.5, 2.0, 2.5]
     speed_error_mps: [-0.35, -0.3, -0.25, -0.2, -0.15, -0.1, -0.05, 0.0, 0.05, 0.1, 0.15,
                       0.2, 0.25, 0.3, 0.35]
+  # Selector branch-fidelity audit (paper Sec. V after Table I; pipeline/branch_fidelity.py,
+  # pipeline/branch_spec.py): the dart_s decision at the suite's queries (speed midpoints
+  # 35/12.75 and 35/13.25, the five points, and the four boundary queries 35/12.6, 35/13.4,
+  # 30.25/13 and 39.75/13, whose error box crosses the support-box edge by half the bound)
+  # against the branch the tables specify. The suite rules and the inset are ours (the
+  # paper gives 48 positive, 24 negative and 24 boundary branches, not their placement).
+  branch_fidelity:
+    controller: dart_s
+    boundary_inset: 0.5
 conditions:
   - {id: a35_v12_5, terrain: tabletop_35, entry_speed_mps: 12.5}
   - {id: a35_v13, terrain: tabletop_35, entry_speed_mps: 13.0}

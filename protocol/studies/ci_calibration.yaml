@@ -26,6 +26,18 @@ calibration:
           outcome_radius: {static: 0.75, timed: 0.75}
     angle_error_deg: [-0.5, 0.0, 0.5]
     speed_error_mps: [-0.3, 0.0, 0.3]
+  # the branch-fidelity audit with the same selector: the midpoint 8 m/s, the two points
+  # and the boundary queries 7.55 and 8.45 m/s (delta_angle 0: no angle boundary query)
+  branch_fidelity:
+    controller: dart_s
+    params:
+      selector:
+        delta_angle_deg: 0.0
+        delta_speed_mps: 0.1
+        support:
+          calmap_radius: {static: 0.75, timed: 0.75}
+          outcome_radius: {static: 0.75, timed: 0.75}
+    boundary_inset: 0.5
 conditions:
   - id: a20_r1_v7_5
     terrain: tabletop_20

@@ -89,6 +89,27 @@ def test_perturbation_audit_section_for_ci_calibration(ci_run):
             for part in ("", "_errors", "_conditions", "_invariance")} <= tables
 
 
+def test_branch_fidelity_section_for_ci_calibration(ci_run):
+    path = ci_run / layout.STUDY_BRANCH_FIDELITY.format(study="ci_calibration")
+    audit = pq.read_table(path).to_pandas()
+    # the suite: the midpoint 8 m/s, the two points, the two speed-boundary queries
+    assert sorted(audit["kind"]) == ["boundary", "boundary", "calibration_point",
+                                     "calibration_point", "interpolation"]
+    assert "outcome_eligible" in provenance.read_provenance(path)
+    section = _section((ci_run / layout.REPORT).read_text(), "Selector branch fidelity")
+    assert f"Study `ci_calibration` ({len(audit)} queries)" in section
+    decided = audit[audit["decided"]]
+    matched = int(decided["match"].sum())
+    assert ("No mismatch" in section) == (matched == len(decided))
+    row = next(line for line in section.splitlines() if line.startswith("| interpolation |"))
+    interpolation = audit[audit["kind"] == "interpolation"]
+    assert row.startswith(f"| interpolation | 1 | {int(interpolation['match'].sum())}/"
+                          f"{int(interpolation['decided'].sum())} |")
+    tables = {p.name for p in (ci_run / layout.REPORT_TABLES).glob("*.tex")}
+    assert {f"branch_fidelity{part}_ci_calibration.tex"
+            for part in ("", "_kinds", "_queries")} <= tables
+
+
 def test_every_contrast_appears_exactly_once(ci_run):
     section = _section((ci_run / layout.REPORT).read_text(), "Contrasts")
     tex = (ci_run / layout.REPORT_TABLES / "contrasts.tex").read_text()
@@ -117,6 +138,7 @@ def test_claims_table_has_one_row_per_paper_claim_with_a_verdict(ci_run):
     assert set(verdicts.values()) <= set(claims.VERDICTS)
     assert verdicts["static_pitch"] == claims.DESCRIPTIVE            # ci_static has nose_up
     assert verdicts["boundary_40_13"] == claims.NOT_RUN
+    assert verdicts["branch_fidelity"] == claims.DESCRIPTIVE         # ci_calibration's audit
 
 
 def test_html_is_self_contained(ci_run):

@@ -59,7 +59,8 @@ def test_outputs_exist_and_carry_the_frozen_hash(ci_run):
     expected |= {layout.CALIBRATION_TABLE.format(study="ci_calibration", table=t)
                  for t in calibration.TABLES}
     expected |= {layout.STUDY_DECISIONS.format(study="ci_selector"),
-                 layout.STUDY_PERTURBATION.format(study="ci_calibration")}
+                 layout.STUDY_PERTURBATION.format(study="ci_calibration"),
+                 layout.STUDY_BRANCH_FIDELITY.format(study="ci_calibration")}
     expected |= {layout.STUDY_BOUNDARY.format(study=s)
                  for s in _protocol(ci_run).boundary_studies}
     assert {str(p) for p in parquet_files(ci_run)} == expected
@@ -216,8 +217,9 @@ def test_calibration_tables_are_built_and_their_hashes_reach_every_selector_outp
                     study="ci_calibration", table="calmap")).to_pandas())
         else:
             assert read_provenance(ci_run / path)["calibration"] == expected, path
-    audit = ci_run / layout.STUDY_PERTURBATION.format(study="ci_calibration")
-    assert read_provenance(audit)["calibration"] == expected
+    for template in (layout.STUDY_PERTURBATION, layout.STUDY_BRANCH_FIDELITY):
+        audit = ci_run / template.format(study="ci_calibration")
+        assert read_provenance(audit)["calibration"] == expected
     jump = read_provenance(ci_run / layout.STUDY_RUNS.format(study="ci_jump"))
     assert "calibration" not in jump
 
@@ -254,10 +256,12 @@ def test_changed_calibration_table_reruns_only_the_selector_study_and_audit(ci_r
     replays = [replays_mod.path_of(e) for e in replays_mod.entries(_protocol(workdir))
                if e["study"] == "ci_selector"]
     assert replays
-    # and the calibration's perturbation audit, a query stage over its tables
-    audit = layout.STUDY_PERTURBATION.format(study="ci_calibration")
+    # and the calibration's perturbation and branch-fidelity audits, query stages over its
+    # tables
+    audits = [t.format(study="ci_calibration")
+              for t in (layout.STUDY_PERTURBATION, layout.STUDY_BRANCH_FIDELITY)]
     assert {p for p in changed if not p.is_relative_to(layout.REPORT_DIR)} == \
-        {Path(p) for p in [*_selector_outputs(workdir), *replays, audit]}
+        {Path(p) for p in [*_selector_outputs(workdir), *replays, *audits]}
     spec = json.loads((workdir / _selector_outputs(workdir)[0]).read_text())
     assert spec["provenance"]["calibration"]["sha256"]["calmap"] == calibration.digest(frame)
 

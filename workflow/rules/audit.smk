@@ -1,7 +1,8 @@
-"""Selector perturbation audit: perturbation.parquet of each calibration study with a
-``calibration.perturbation_audit`` block, one row per selector query (calibration point x
-angle error x speed error) on its calmap/outcome/baseline tables; no simulation
-(pipeline/perturbation.py, docs/pipeline.md section 6)."""
+"""Selector audits of a calibration study's tables, selector queries without simulation
+(docs/pipeline.md section 6): perturbation.parquet of each calibration study with a
+``calibration.perturbation_audit`` block, one row per query (calibration point x angle
+error x speed error; pipeline/perturbation.py), and branch_fidelity.parquet of each with
+a ``calibration.branch_fidelity`` block (pipeline/branch_fidelity.py)."""
 
 
 rule perturbation_audit:
@@ -25,4 +26,28 @@ rule perturbation_audit:
         runtime=10,
     shell:
         "{params.python} -m pipeline perturbation --profile {params.profile}"
+        " --study {wildcards.study} --out {output} > {log} 2>&1"
+
+
+rule branch_fidelity:
+    input:
+        CHECK,
+        tables=[layout.CALIBRATION_TABLE.replace("{table}", table)
+                for table in calibration.TABLES],
+        code=SIM_CODE + PIPELINE_CODE,
+    output:
+        layout.STUDY_BRANCH_FIDELITY,
+    params:
+        python=PYTHON,
+        profile=PROFILE,
+    log:
+        log_file("branch_fidelity", "{study}"),
+    wildcard_constraints:
+        study=one_of(PROTOCOL.branch_fidelity_studies),
+    threads: 1
+    resources:
+        mem_mb=2000,
+        runtime=10,
+    shell:
+        "{params.python} -m pipeline branch-fidelity --profile {params.profile}"
         " --study {wildcards.study} --out {output} > {log} 2>&1"

@@ -126,6 +126,7 @@ REPORT_TABLE_KINDS = (
     ("selector_calibration_", "Selector decisions", "-"),
     ("selector_", "Selector decisions", "-"),
     ("perturbation_", "Selector perturbation audit", "Sec. V"),
+    ("branch_fidelity_", "Selector branch fidelity", "Sec. V"),
 )
 
 

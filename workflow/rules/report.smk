@@ -16,6 +16,8 @@ rule report:
         boundary=expand(layout.STUDY_BOUNDARY, study=PROTOCOL.boundary_studies),
         decisions=expand(layout.STUDY_DECISIONS, study=PROTOCOL.selector_studies),
         perturbation=expand(layout.STUDY_PERTURBATION, study=PROTOCOL.perturbation_studies),
+        branch_fidelity=expand(layout.STUDY_BRANCH_FIDELITY,
+                               study=PROTOCOL.branch_fidelity_studies),
         replays=REPLAYS,
         code=ANALYSIS_CODE + PIPELINE_CODE + REPORT_CODE,
     output:

@@ -62,5 +62,14 @@ properties:
                   type: array
                   minItems: 1
                   items: {enum: [none, dart, dart_unguarded]}
+            - type: object
+              additionalProperties: false
+              required: [kind]
+              properties:
+                kind:
+                  const: branch_fidelity
+                  description: >
+                    the selector branch-fidelity audits of the profile's calibration
+                    studies (calibration.branch_fidelity; pipeline/branch_fidelity.py)
       if: {required: [summary]}
       then: {properties: {contrasts: {maxItems: 0}}}

@@ -84,6 +84,34 @@ properties:
               not the estimate offsets, which the grid sets
           angle_error_deg: {$ref: "#/$defs/error_grid", description: "angle-estimate errors (deg)"}
           speed_error_mps: {$ref: "#/$defs/error_grid", description: "speed-estimate errors (m/s)"}
+      branch_fidelity:
+        type: object
+        additionalProperties: false
+        required: [controller, boundary_inset]
+        description: >
+          Selector branch-fidelity audit (docs/pipeline.md section 1; paper Sec. V): the
+          decision of the named joint selector, with this study's tables, at a query suite
+          placed on the calibration points (interpolation midpoints, the points, and
+          boundary queries whose error box crosses a support-box edge), against the branch
+          pipeline/branch_spec.py specifies from the tables; selector queries, no
+          simulation. Output results/<study>/branch_fidelity.parquet.
+        properties:
+          controller:
+            $ref: "#/$defs/id"
+            description: a selector controller in protocol/controllers.yaml (variant joint)
+          params:
+            type: object
+            description: >
+              merged over the controller's params as an arm's params are; not the estimate
+              offsets, which the query suite sets
+          boundary_inset:
+            type: number
+            exclusiveMinimum: 0
+            exclusiveMaximum: 1
+            description: >
+              a boundary query lies this fraction of the bound (delta_angle_deg or
+              delta_speed_mps) inside the support-box edge, so its error box crosses the
+              edge by (1 - boundary_inset) x the bound
   boundary:
     type: object
     additionalProperties: false
