@@ -47,6 +47,7 @@ localrules:
     effects,
     decisions,
     perturbation_audit,
+    branch_fidelity,
     boundary_select,
     report,
 
@@ -72,5 +73,6 @@ rule all:
         expand(layout.CALIBRATION_TABLE, study=PROTOCOL.gate_studies, table=gatetable.TABLE),
         expand(layout.STUDY_DECISIONS, study=PROTOCOL.selector_studies),
         expand(layout.STUDY_PERTURBATION, study=PROTOCOL.perturbation_studies),
+        expand(layout.STUDY_BRANCH_FIDELITY, study=PROTOCOL.branch_fidelity_studies),
         expand(layout.STUDY_BOUNDARY, study=PROTOCOL.boundary_studies),
         ],

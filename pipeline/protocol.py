@@ -179,6 +179,13 @@ class Protocol:
                 if "perturbation_audit" in self.studies[s]["calibration"]]
 
     @property
+    def branch_fidelity_studies(self) -> list[str]:
+        """Selected calibration studies that declare a selector branch-fidelity audit
+        (``calibration.branch_fidelity``), in profile order."""
+        return [s for s in self.calibration_studies
+                if "branch_fidelity" in self.studies[s]["calibration"]]
+
+    @property
     def gate_studies(self) -> list[str]:
         """Selected calibration studies that yield the speed gate's table
         (``calibration.gate_rule``, ``pipeline.gatetable``), in profile order."""

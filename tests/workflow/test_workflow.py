@@ -59,7 +59,8 @@ def test_outputs_exist_and_carry_the_frozen_hash(ci_run):
     expected |= {layout.CALIBRATION_TABLE.format(study="ci_calibration", table=t)
                  for t in (*calibration.TABLES, gatetable.TABLE)}
     expected |= {layout.STUDY_DECISIONS.format(study=s) for s in ("ci_selector", "ci_gate")}
-    expected |= {layout.STUDY_PERTURBATION.format(study="ci_calibration")}
+    expected |= {layout.STUDY_PERTURBATION.format(study="ci_calibration"),
+                 layout.STUDY_BRANCH_FIDELITY.format(study="ci_calibration")}
     expected |= {layout.STUDY_BOUNDARY.format(study=s)
                  for s in _protocol(ci_run).boundary_studies}
     assert {str(p) for p in parquet_files(ci_run)} == expected
@@ -221,8 +222,9 @@ def test_calibration_tables_are_built_and_their_hashes_reach_every_selector_outp
                     study="ci_calibration", table="calmap")).to_pandas())
         else:
             assert read_provenance(ci_run / path)["calibration"] == expected, path
-    audit = ci_run / layout.STUDY_PERTURBATION.format(study="ci_calibration")
-    assert read_provenance(audit)["calibration"] == expected
+    for template in (layout.STUDY_PERTURBATION, layout.STUDY_BRANCH_FIDELITY):
+        audit = ci_run / template.format(study="ci_calibration")
+        assert read_provenance(audit)["calibration"] == expected
     jump = read_provenance(ci_run / layout.STUDY_RUNS.format(study="ci_jump"))
     assert "calibration" not in jump
     # the speed gate's table: built from the DART arm, its hash and rows in ci_gate
@@ -274,12 +276,14 @@ def test_changed_calibration_table_reruns_only_the_selector_study_and_audit(ci_r
     replays = [replays_mod.path_of(e) for e in replays_mod.entries(_protocol(workdir))
                if e["study"] == "ci_selector"]
     assert replays
-    # and the calibration's perturbation audit, a query stage over its tables; ci_gate's
-    # DART-S arm embeds the calmap too (its gate table is built from the runs, unchanged)
-    audit = layout.STUDY_PERTURBATION.format(study="ci_calibration")
+    # and the calibration's perturbation and branch-fidelity audits, query stages over its
+    # tables; ci_gate's DART-S arm embeds the calmap too (its gate table is built from the
+    # runs, unchanged)
+    audits = [t.format(study="ci_calibration")
+              for t in (layout.STUDY_PERTURBATION, layout.STUDY_BRANCH_FIDELITY)]
     assert {p for p in changed if not p.is_relative_to(layout.REPORT_DIR)} == \
         {Path(p) for p in [*_selector_outputs(workdir), *_selector_outputs(workdir, "ci_gate"),
-                           *replays, audit]}
+                           *replays, *audits]}
     spec = json.loads((workdir / _selector_outputs(workdir)[0]).read_text())
     assert spec["provenance"]["calibration"]["sha256"]["calmap"] == calibration.digest(frame)
 

@@ -130,6 +130,7 @@ REPORT_TABLE_KINDS = (
     ("selector_", "Selector decisions", "-"),
     ("perturbation_", "Selector perturbation audit", "Sec. V"),
     ("execution_", "Selector execution", "Table I"),
+    ("branch_fidelity_", "Selector branch fidelity", "Sec. V"),
 )
 
 

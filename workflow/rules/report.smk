@@ -18,6 +18,8 @@ rule report:
         gate=expand(layout.CALIBRATION_TABLE, study=PROTOCOL.gate_studies,
                     table=gatetable.TABLE),
         perturbation=expand(layout.STUDY_PERTURBATION, study=PROTOCOL.perturbation_studies),
+        branch_fidelity=expand(layout.STUDY_BRANCH_FIDELITY,
+                               study=PROTOCOL.branch_fidelity_studies),
         replays=REPLAYS,
         code=ANALYSIS_CODE + PIPELINE_CODE + REPORT_CODE,
     output:

@@ -80,5 +80,14 @@ properties:
                 (pipeline/report/execution.py)
               properties:
                 kind: {const: selector_execution}
+            - type: object
+              additionalProperties: false
+              required: [kind]
+              properties:
+                kind:
+                  const: branch_fidelity
+                  description: >
+                    the selector branch-fidelity audits of the profile's calibration
+                    studies (calibration.branch_fidelity; pipeline/branch_fidelity.py)
       if: {required: [summary]}
       then: {properties: {contrasts: {maxItems: 0}}}
