@@ -44,6 +44,7 @@ localrules:
     run_table,
     calibration_tables,
     effects,
+    cross_study_effects,
     decisions,
     perturbation_audit,
     boundary_select,

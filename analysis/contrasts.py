@@ -1,12 +1,15 @@
 """Prespecified contrasts (SPEC §9; docs/interfaces.md §5; paper Sec. IV last paragraph
 and Sec. V) and mechanism-ladder rows.
 
-Two kinds of contrast spec share one effects table and Holm within each family: a
-contrast at one condition (:class:`ContrastSpec`: two arms, or ``weights`` over arms of
-the same pairs; exact session-level sign-flip test) and a condition-weighted contrast
-(``conditions``; :mod:`analysis.condition_contrasts`: a weighted sum of one arm
-difference across conditions; exact Wilcoxon over session tuples). Pairing and the
-time-base exclusion are :mod:`analysis._pairing`'s, the gates :mod:`analysis._gates`'.
+Two kinds of contrast spec share one study's effects table and Holm within each family
+(:func:`contrast_table`): a contrast at one condition (:class:`ContrastSpec`: two arms,
+or ``weights`` over arms of the same pairs; exact session-level sign-flip test) and a
+condition-weighted contrast (``conditions``; :mod:`analysis.condition_contrasts`: a
+weighted sum of one arm difference across conditions; exact Wilcoxon over session
+tuples). A cross-study family (``terms``; :mod:`analysis.cross_study`: a weighted sum of
+per-term arm differences across studies, the same Wilcoxon) has its own effects table
+with the same columns (:func:`cross_study_table`, :data:`EFFECTS_COLUMNS`). Pairing and
+the time-base exclusion are :mod:`analysis._pairing`'s, the gates :mod:`analysis._gates`'.
 
 Everything that is a protocol decision -- families, status, alternative, which gates
 apply and their tolerances -- comes from the contrast specs; the code has no defaults
@@ -23,6 +26,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import pandas as pd
 
+from ._across_rows import TEST
 from ._checks import ALTERNATIVES, check_weights
 from ._gates import (
     COUNT_COLUMNS,
@@ -36,8 +40,10 @@ from ._gates import (
     parse_gates,
 )
 from ._pairing import endpoint_matrix, finite_endpoint_matrix, pair_runs, speed_match
-from .condition_contrasts import TEST, ConditionContrastSpec, is_condition_contrast
+from .condition_contrasts import ConditionContrastSpec, is_condition_contrast
 from .condition_contrasts import evaluate as evaluate_across
+from .cross_study import CrossStudySpec
+from .cross_study import evaluate as evaluate_cross_study
 from .stats import (
     cluster_bootstrap,
     holm,
@@ -177,6 +183,10 @@ def _parse_specs(specs: Iterable, parser) -> list:
 
 def _parse_contrast(m):
     """A condition-weighted spec (``conditions``) or a one-condition spec."""
+    if isinstance(m, CrossStudySpec) or (isinstance(m, Mapping) and "terms" in m):
+        raise ValueError(f"contrast {getattr(m, 'id', None) or m.get('id')}: a cross-study "
+                         "contrast (terms) needs the run tables of its studies: "
+                         "cross_study_table")
     if is_condition_contrast(m):
         return ConditionContrastSpec.from_mapping(m)
     return ContrastSpec.from_mapping(m)
@@ -204,7 +214,7 @@ def _evaluate_contrast(runs, spec: ContrastSpec, n_resamples: int, seed) -> dict
         "arms": list(spec.arms), "weights": w.tolist(),
         "k_by_arm": [int(k) for k in y.sum(axis=0)] if binary else [],
         "conditions": [], "condition_weights": [], "condition_effects": [],
-        "test": SIGN_FLIP,
+        "term_studies": [], "term_arms_a": [], "term_arms_b": [], "test": SIGN_FLIP,
         "n_timebase_excluded_runs": p.n_timebase_excluded_runs,
         "n_timebase_excluded_pairs": p.n_timebase_excluded_pairs,
         "note": "",
@@ -258,7 +268,8 @@ def _not_run_row(spec, reason: str) -> dict:
            "weights": [w for _, w in spec.weights], "k_by_arm": [],
            "conditions": [c for c, _ in spec.conditions] if across else [],
            "condition_weights": [w for _, w in spec.conditions] if across else [],
-           "condition_effects": [], "test": TEST if across else SIGN_FLIP,
+           "condition_effects": [], "term_studies": [], "term_arms_a": [],
+           "term_arms_b": [], "test": TEST if across else SIGN_FLIP,
            "n_timebase_excluded_runs": 0, "n_timebase_excluded_pairs": 0,
            "loso": False, "sessions": [], "session_effects": [],
            "n_incomplete_window": 0, "gates_pass": False, "note": f"not run: {reason}"}
@@ -281,7 +292,9 @@ def contrast_table(runs: pd.DataFrame, contrasts: Iterable, alpha: float = 0.05,
     ``k_by_arm``; for two-arm binary contrasts at one condition ``k_a``/``n_a``/``k_b``/
     ``n_b`` and Wilson 95 % bounds ``wilson_{a,b}_{low,high}``; ``mean_a``/``mean_b``;
     ``conditions``/``condition_weights``/``condition_effects`` (condition-weighted rows:
-    the conditions, their w_c and θ̂_c; empty lists otherwise); ``test``
+    the conditions, their w_c and θ̂_c; cross-study rows the terms'; empty lists
+    otherwise); ``term_studies``/``term_arms_a``/``term_arms_b`` (cross-study rows,
+    :func:`cross_study_table`: each term's study and arms; empty lists here); ``test``
     (``"sign-flip"`` or ``"wilcoxon-session-tuples"``); the ``effect`` -- θ̂ of
     d = Σ w y (arm A − arm B for two arms) at one condition, L̂ = Σ_c w_c θ̂_c across
     conditions -- with ``sessions``/``session_effects`` (d̄_s per session, or D_j per
@@ -309,9 +322,7 @@ def contrast_table(runs: pd.DataFrame, contrasts: Iterable, alpha: float = 0.05,
     size stays the prespecified one.
     """
     specs = _parse_specs(contrasts, _parse_contrast)
-    alpha = float(alpha)
-    if not 0 < alpha < 1:
-        raise ValueError(f"alpha must lie in (0, 1), got {alpha}")
+    alpha = _check_alpha(alpha)
     if not isinstance(runs, pd.DataFrame):
         raise ValueError("runs must be a pandas DataFrame (docs/interfaces.md §4)")
     not_run = dict(not_run or {})
@@ -321,6 +332,48 @@ def contrast_table(runs: pd.DataFrame, contrasts: Iterable, alpha: float = 0.05,
     rows = [_not_run_row(s, not_run[s.id]) if s.id in not_run
             else evaluate_across(runs, s, n_resamples, seed) if is_condition_contrast(s)
             else _evaluate_contrast(runs, s, n_resamples, seed) for s in specs]
+    return _table(rows, alpha)
+
+
+def cross_study_table(runs: Mapping[str, pd.DataFrame], contrasts: Iterable,
+                      alpha: float = 0.05, n_resamples: int = 10_000,
+                      seed: int | None = 0) -> pd.DataFrame:
+    """One effects row per prespecified cross-study contrast (``terms``;
+    :mod:`analysis.cross_study`), from the run tables of the studies its terms name
+    (``runs``: study → run table). Columns, Holm within ``family``, ``claim_passes`` and
+    the bootstrap seed as :func:`contrast_table`."""
+    specs = _parse_specs(contrasts, CrossStudySpec.from_mapping)
+    alpha = _check_alpha(alpha)
+    if not isinstance(runs, Mapping) or not all(isinstance(r, pd.DataFrame)
+                                                for r in runs.values()):
+        raise ValueError("runs must map study ids to run tables (pandas DataFrames, "
+                         "docs/interfaces.md §4)")
+    return _table([evaluate_cross_study(runs, s, n_resamples, seed) for s in specs], alpha)
+
+
+def _check_alpha(alpha) -> float:
+    alpha = float(alpha)
+    if not 0 < alpha < 1:
+        raise ValueError(f"alpha must lie in (0, 1), got {alpha}")
+    return alpha
+
+
+EFFECTS_COLUMNS = (
+    "id", "family", "status", "condition", "arm_a", "arm_b", "endpoint", "alternative",
+    "binary", "n_pairs", "n_sessions", "k_a", "n_a", "k_b", "n_b", "wilson_a_low",
+    "wilson_a_high", "wilson_b_low", "wilson_b_high", "mean_a", "mean_b", "effect",
+    "ci_low", "ci_high", "p_raw", "p_holm", "loso", "arms", "weights", "k_by_arm",
+    "conditions", "condition_weights", "condition_effects", "term_studies", "term_arms_a",
+    "term_arms_b", "test", "n_timebase_excluded_runs", "n_timebase_excluded_pairs",
+    "sessions", "session_effects", "n_incomplete_window", *COUNT_COLUMNS, "speed_diff_mps",
+    "speed_diff_max_abs_mps", *GATE_COLUMNS, "gates_pass", "claim_passes", "note")
+"""The columns of every effects table, in order (:func:`contrast_table`,
+:func:`cross_study_table`)."""
+
+
+def _table(rows: list[dict], alpha: float) -> pd.DataFrame:
+    """The effects table of evaluated rows: Holm within each family, ``claim_passes``,
+    column types, :data:`EFFECTS_COLUMNS` in order."""
     table = pd.DataFrame(rows)
     table["p_holm"] = math.nan
     for _, idx in table.groupby("family", sort=False).groups.items():
@@ -340,12 +393,7 @@ def contrast_table(runs: pd.DataFrame, contrasts: Iterable, alpha: float = 0.05,
     for c in [c for c in table.columns if c.startswith("gate_")]:
         table[c] = pd.array([pd.NA if v is None else bool(v) for v in table[c]],
                             dtype="boolean")
-    first = ["id", "family", "status", "condition", "arm_a", "arm_b", "endpoint",
-             "alternative", "binary", "n_pairs", "n_sessions", "k_a", "n_a", "k_b", "n_b",
-             "wilson_a_low", "wilson_a_high", "wilson_b_low", "wilson_b_high", "mean_a",
-             "mean_b", "effect", "ci_low", "ci_high", "p_raw", "p_holm", "loso"]
-    rest = [c for c in table.columns if c not in first and c not in ("claim_passes", "note")]
-    return table[[*first, *rest, "claim_passes", "note"]]
+    return table[list(EFFECTS_COLUMNS)]
 
 
 # ------------------------------------------------------------------ ladders

@@ -8,6 +8,9 @@
                                --calmap F --outcome F --baseline F
     python -m pipeline effects --profile P --study S --runs results/S/runs.parquet
                                --out results/S/effects.parquet
+    python -m pipeline cross-effects --profile P --family F
+                               --runs results/S1/runs.parquet results/S2/runs.parquet ...
+                               --out results/cross_study/F/effects.parquet
     python -m pipeline decisions --profile P --study S --runs results/S/runs.parquet
                                --out results/S/decisions.parquet
     python -m pipeline boundary --profile P --study S --runs results/S/runs.parquet
@@ -137,6 +140,40 @@ def cmd_effects(args) -> None:
         bootstrap=proto.analysis["bootstrap"], alpha=proto.analysis["alpha"]))
 
 
+def cmd_cross_effects(args) -> None:
+    """Compute the effects table of a cross-study family from the run tables of its
+    studies (each named by its provenance ``study``, one per study of the family)."""
+    proto = _frozen(args)
+    file = proto.path(f"claims/{args.family}.yaml")
+    if args.family not in proto.cross_study_families:
+        raise ProtocolError(file, "studies", "not a cross-study family",
+                            f"'{args.family}' is not a cross-study family of profile "
+                            f"'{proto.profile}'")
+    studies = proto.families[args.family]["studies"]
+    runs, seeds, calibrations = {}, {}, {}
+    for path in map(Path, args.runs):
+        prov = tables.check_same_protocol(path, proto)
+        study = prov.get("study")
+        if study not in studies or study in runs:
+            raise ProtocolError(str(path), "dart_s.provenance.study",
+                                "not one run table per study of the family",
+                                f"study {study!r}; family '{args.family}' needs one run "
+                                f"table of each of {', '.join(studies)}")
+        runs[study] = pq.read_table(path).to_pandas()
+        seeds |= {f"{study}/{key}": seed for key, seed in prov["session_seeds"].items()}
+        if "calibration" in prov:
+            calibrations[study] = prov["calibration"]
+    missing = [s for s in studies if s not in runs]
+    if missing:
+        raise ProtocolError(file, "studies", "run table missing",
+                            f"no --runs table of {', '.join(missing)}")
+    effects = tables.cross_study_effects_table(proto, args.family, runs)
+    extra = {"calibration": calibrations} if calibrations else {}
+    provenance.write_table(effects, args.out, provenance.make(
+        proto, family=args.family, studies=list(studies), session_seeds=seeds, **extra,
+        bootstrap=proto.analysis["bootstrap"], alpha=proto.analysis["alpha"]))
+
+
 def cmd_decisions(args) -> None:
     """Write decisions.parquet of a selector study: one row per selector request."""
     from sim.records import decision_table
@@ -222,6 +259,7 @@ def parser() -> argparse.ArgumentParser:
                 ("runs", cmd_runs, ("study",)),
                 ("calibrate", cmd_calibrate, ("study", "runs", *calibration.TABLES)),
                 ("effects", cmd_effects, ("study", "runs")),
+                ("cross-effects", cmd_cross_effects, ("family",)),
                 ("decisions", cmd_decisions, ("study", "runs")),
                 ("boundary", cmd_boundary, ("study", "runs")),
                 ("perturbation", cmd_perturbation, ("study",)),
@@ -236,6 +274,9 @@ def parser() -> argparse.ArgumentParser:
         for arg in extra:
             p.add_argument(f"--{arg}", required=True,
                            type=int if arg in ("session", "pair") else str)
+        if name == "cross-effects":
+            p.add_argument("--runs", required=True, nargs="+",
+                           help="the run table of every study of the family")
         p.set_defaults(func=func)
     return top
 

@@ -6,9 +6,11 @@ two-sided (the identity and its mirror) and 1/2^S one-sided. A condition-weighte
 contrast (``conditions``) is tested by the exact Wilcoxon signed-rank test over its J
 session tuples (``analysis.across``); J is at most S (a study declares one S for every
 condition), and W+ at its extreme has probability 2^-J (all signs alike), so the same
-bound holds with S = J. Holm's first (most lenient) step multiplies the smallest raw p
-of a family of m contrasts by m, so a confirmatory contrast can only pass if
-m * p_min < alpha (``analysis.contrasts``: a claim needs p_holm < alpha).
+bound holds with S = J. A cross-study contrast (``terms``) has the same test over the
+session labels every term's study has: J = the smallest S of its terms' studies. Holm's
+first (most lenient) step multiplies the smallest raw p of a family of m contrasts by m,
+so a confirmatory contrast can only pass if m * p_min < alpha (``analysis.contrasts``: a
+claim needs p_holm < alpha).
 """
 
 from pipeline.errors import ProtocolError
@@ -25,9 +27,17 @@ def min_attainable_p(sessions: int, alternative: str) -> float:
 
 
 def contrast_test(contrast: dict) -> str:
-    """The test of a claims-file contrast: Wilcoxon over session tuples across conditions,
-    the sign-flip test at one condition."""
-    return TUPLE_WILCOXON if "conditions" in contrast else SIGN_FLIP
+    """The test of a claims-file contrast: Wilcoxon over session tuples across conditions
+    or studies, the sign-flip test at one condition."""
+    return TUPLE_WILCOXON if "conditions" in contrast or "terms" in contrast else SIGN_FLIP
+
+
+def contrast_sessions(protocol, family: dict, contrast: dict) -> int:
+    """S of a contrast's study; for a cross-study contrast the number of session tuples J,
+    the smallest S of its terms' studies (session labels run 1..S in every study)."""
+    if "terms" in contrast:
+        return min(protocol.studies[t["study"]]["sessions"] for t in contrast["terms"])
+    return protocol.studies[family["study"]]["sessions"]
 
 
 def design_rows(protocol) -> list[dict]:
@@ -35,9 +45,9 @@ def design_rows(protocol) -> list[dict]:
     alpha = protocol.analysis["alpha"]
     rows = []
     for family_id, family in protocol.families.items():
-        sessions = protocol.studies[family["study"]]["sessions"]
         size = len(family["contrasts"])
         for index, contrast in enumerate(family["contrasts"]):
+            sessions = contrast_sessions(protocol, family, contrast)
             p_min = min_attainable_p(sessions, contrast["alternative"])
             rows.append({"family": family_id, "index": index, "contrast": contrast["id"],
                          "status": contrast["status"], "test": contrast_test(contrast),

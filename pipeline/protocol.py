@@ -187,8 +187,15 @@ class Protocol:
 
     @property
     def families(self) -> dict[str, dict]:
-        """Selected claim families by id, in profile order."""
+        """Selected claim families by id, in profile order (both kinds: ``study`` and
+        cross-study ``studies``)."""
         return {c: self.documents[f"claims/{c}.yaml"] for c in self.profile_doc["claims"]}
+
+    @property
+    def cross_study_families(self) -> list[str]:
+        """Selected cross-study families (``studies``, contrasts with ``terms``), in
+        profile order."""
+        return [f for f, doc in self.families.items() if "studies" in doc]
 
     @property
     def controllers(self) -> dict[str, dict]:
@@ -222,15 +229,21 @@ class Protocol:
         """Contrast specs (docs/interfaces.md section 5) of the study's families: the
         contrast's fields as written (``arm_a``/``arm_b`` or ``weights``), its family and
         its gate set resolved from gates.yaml."""
+        return [spec for family_id, family in self.families.items()
+                if family.get("study") == study for spec in self._specs(family_id)]
+
+    def cross_study_contrasts(self, family_id: str) -> list[dict]:
+        """Contrast specs of one cross-study family (``terms`` as written; family and
+        gate set resolved as in :meth:`contrasts`)."""
+        return self._specs(family_id)
+
+    def _specs(self, family_id: str) -> list[dict]:
         specs = []
-        for family_id, family in self.families.items():
-            if family["study"] != study:
-                continue
-            for contrast in family["contrasts"]:
-                spec = {k: v for k, v in contrast.items() if k != "gates"}
-                spec["family"] = family_id
-                spec["gates"] = dict(self.gate_sets[contrast["gates"]])
-                specs.append(spec)
+        for contrast in self.families[family_id]["contrasts"]:
+            spec = {k: v for k, v in contrast.items() if k != "gates"}
+            spec["family"] = family_id
+            spec["gates"] = dict(self.gate_sets[contrast["gates"]])
+            specs.append(spec)
         return specs
 
 

@@ -425,10 +425,12 @@ def check_family(protocol, family_id: str, seen_contrasts: dict[str, str]) -> No
     arms = {a["id"] for a in study["arms"]}
     for index, contrast in enumerate(family["contrasts"]):
         where = f"contrasts[{index}]"
-        if contrast["id"] in seen_contrasts:
-            raise ProtocolError(file, f"{where}.id", "duplicate contrast id",
-                                f"'{contrast['id']}' is also in {seen_contrasts[contrast['id']]}")
-        seen_contrasts[contrast["id"]] = file
+        _check_contrast_id(contrast, seen_contrasts, file, where)
+        if "terms" in contrast:
+            raise ProtocolError(file, f"{where}.terms", "terms need a cross-study family",
+                                f"family '{family_id}' names one study ('{family['study']}'); "
+                                "a contrast across studies belongs in a family with "
+                                "studies: [...]")
         if "conditions" in contrast:
             _check_condition_weights(contrast["conditions"], conditions, family["study"],
                                      file, where)
@@ -441,9 +443,93 @@ def check_family(protocol, family_id: str, seen_contrasts: dict[str, str]) -> No
         else:
             _check_arm_pair(contrast, ("arm_a", "arm_b"), arms, family["study"], file,
                             where, "arms of a contrast must differ")
-        if contrast["gates"] not in protocol.gate_sets:
-            raise ProtocolError(file, f"{where}.gates", "unknown gate set",
-                                f"'{contrast['gates']}' is not in {protocol.path('gates.yaml')}")
+        _check_gate_set(protocol, contrast, file, where)
+
+
+def _check_contrast_id(contrast: dict, seen_contrasts: dict[str, str], file: str,
+                       where: str) -> None:
+    """Contrast ids are unique over the profile's families."""
+    if contrast["id"] in seen_contrasts:
+        raise ProtocolError(file, f"{where}.id", "duplicate contrast id",
+                            f"'{contrast['id']}' is also in {seen_contrasts[contrast['id']]}")
+    seen_contrasts[contrast["id"]] = file
+
+
+def _check_gate_set(protocol, contrast: dict, file: str, where: str) -> None:
+    if contrast["gates"] not in protocol.gate_sets:
+        raise ProtocolError(file, f"{where}.gates", "unknown gate set",
+                            f"'{contrast['gates']}' is not in {protocol.path('gates.yaml')}")
+
+
+def check_cross_study_family(protocol, family_id: str, seen_contrasts: dict[str, str]) -> None:
+    """A cross-study family (``studies``): its studies are distinct studies of the profile,
+    each used by a term; every contrast has ``terms``, each naming one of the family's
+    studies, a fixed (not located) condition of it and two different arms of it, at most
+    once per (study, condition), over at least two studies, with weights summing to zero.
+    The schema gives at least two terms with nonzero weights and one endpoint per
+    contrast (a term has no endpoint key)."""
+    rel = f"claims/{family_id}.yaml"
+    file = protocol.path(rel)
+    family = protocol.documents[rel]
+    _file_named(protocol, rel, "family")
+    for index, study_id in enumerate(family["studies"]):
+        if study_id not in protocol.profile_doc["studies"]:
+            raise ProtocolError(file, f"studies[{index}]", "unknown study",
+                                f"'{study_id}' is not a study of profile '{protocol.profile}'")
+    used: set[str] = set()
+    for index, contrast in enumerate(family["contrasts"]):
+        where = f"contrasts[{index}]"
+        _check_contrast_id(contrast, seen_contrasts, file, where)
+        if "terms" not in contrast:
+            raise ProtocolError(file, where, "a cross-study family holds cross-study "
+                                "contrasts", f"contrast '{contrast['id']}' has no terms; a "
+                                "contrast within one study belongs in a family of that study")
+        seen_terms: dict[tuple[str, str], int] = {}
+        for k, term in enumerate(contrast["terms"]):
+            at = f"{where}.terms[{k}]"
+            _check_term(protocol, family, term, file, at)
+            key = (term["study"], term["condition"])
+            if key in seen_terms:
+                raise ProtocolError(file, at, "duplicate term",
+                                    f"study '{key[0]}', condition '{key[1]}' is also "
+                                    f"terms[{seen_terms[key]}]: a (study, condition) enters a "
+                                    "contrast once (its sessions are one sample)")
+            seen_terms[key] = k
+        studies = {term["study"] for term in contrast["terms"]}
+        if len(studies) < 2:
+            raise ProtocolError(file, f"{where}.terms", "a cross-study contrast spans at "
+                                "least two studies", f"every term is of study "
+                                f"'{next(iter(studies))}'; use a contrast of that study's "
+                                "own family (conditions: for several conditions)")
+        used |= studies
+        _check_zero_sum({f"terms[{k}]": t["weight"] for k, t in enumerate(contrast["terms"])},
+                        file, f"{where}.terms")
+        _check_gate_set(protocol, contrast, file, where)
+    for index, study_id in enumerate(family["studies"]):
+        if study_id not in used:
+            raise ProtocolError(file, f"studies[{index}]", "study used by no term",
+                                f"'{study_id}': remove it or add a term of it")
+
+
+def _check_term(protocol, family: dict, term: dict, file: str, at: str) -> None:
+    """One term of a cross-study contrast: a study of the family, a fixed condition of it,
+    two different arms of it."""
+    study_id = term["study"]
+    if study_id not in family["studies"]:
+        raise ProtocolError(file, f"{at}.study", "study not in the family",
+                            f"'{study_id}' is not in studies ({', '.join(family['studies'])})")
+    study = protocol.declared_studies[study_id]
+    conditions = {c["id"]: c for c in study["conditions"]}
+    if term["condition"] not in conditions:
+        raise ProtocolError(file, f"{at}.condition", "unknown condition",
+                            f"'{term['condition']}' is not a condition of study '{study_id}' "
+                            f"(conditions: {', '.join(sorted(conditions))})")
+    if located.is_located(conditions[term["condition"]]):
+        raise ProtocolError(file, f"{at}.condition", "a cross-study term needs a fixed "
+                            "condition", f"'{term['condition']}' of study '{study_id}' is "
+                            "located from stage 1")
+    _check_arm_pair(term, ("arm_a", "arm_b"), {a["id"] for a in study["arms"]}, study_id,
+                    file, at, "arms of a term must differ")
 
 
 def check_control_period(protocol) -> None:
@@ -513,8 +599,11 @@ def check(protocol) -> None:
     for study_id in protocol.boundary_studies:
         check_boundary(protocol, study_id)
     seen: dict[str, str] = {}
-    for family_id in protocol.profile_doc["claims"]:
-        check_family(protocol, family_id, seen)
+    for family_id, family in protocol.families.items():
+        if "studies" in family:
+            check_cross_study_family(protocol, family_id, seen)
+        else:
+            check_family(protocol, family_id, seen)
     check_replays(protocol)
     check_located(protocol)
 

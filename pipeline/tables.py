@@ -103,6 +103,18 @@ def effects_table(protocol, study_id: str, runs: pd.DataFrame) -> pd.DataFrame:
                           not_run=not_run_contrasts(protocol, study_id, specs))
 
 
+def cross_study_effects_table(protocol, family_id: str,
+                              runs: dict[str, pd.DataFrame]) -> pd.DataFrame:
+    """``analysis.contrasts.cross_study_table`` over one cross-study family's contrasts,
+    from the run tables of its studies (``runs``: study -> run table)."""
+    from analysis.contrasts import cross_study_table
+
+    boot = protocol.analysis["bootstrap"]
+    return cross_study_table(runs, protocol.cross_study_contrasts(family_id),
+                             alpha=protocol.analysis["alpha"],
+                             n_resamples=boot["n_resamples"], seed=boot["seed"])
+
+
 def not_run_contrasts(protocol, study_id: str, specs: list[dict]) -> dict[str, str]:
     """Contrast id -> reason, for the contrasts at (or, condition-weighted, over) a located
     condition whose stage 1 chose no point (``pipeline.located``). A pending located

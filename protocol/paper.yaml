@@ -96,6 +96,10 @@ claims:
       - en20_contact_pitch_both_vs_natural
       - st20_takeoff_pitch_preset_vs_natural
       - st20_contact_pitch_preset_vs_natural
+      - sm_takeoff_pitch_r15_vs_r10
+      - sm_takeoff_pitch_r20_vs_r15
+      - sm_contact_pitch_r15_vs_r10
+      - sm_contact_pitch_r20_vs_r15
     expected_sign: 1
   - id: platform_robustness
     section: Sec. V-C, Table I
@@ -105,6 +109,9 @@ claims:
       - rb_mass_lo_contact_pitch_preset_vs_natural
       - rb_mass_hi_contact_pitch_preset_vs_natural
       - rb_cog_fwd_contact_pitch_preset_vs_natural
+      - rn_contact_pitch_mass_lo_vs_nominal
+      - rn_contact_pitch_mass_hi_vs_nominal
+      - rn_contact_pitch_cog_fwd_vs_nominal
     expected_sign: 1
   - id: landing_end_variants
     section: Sec. V-C, Table I

@@ -151,7 +151,8 @@ def document(protocol, out: Path) -> list[Block]:
     """Every block of the report; writes the LaTeX tables and figures under ``out``."""
     claims.check_references(protocol)
     studies = inputs.load_studies(protocol)
-    effects = inputs.all_effects(studies)
+    cross_study = inputs.load_cross_study(protocol)
+    effects = inputs.all_effects(studies, cross_study)
     static = static_summaries(protocol, studies)
     tables_dir, figures_dir = out / TABLES, out / FIGURES
     tables_dir.mkdir(parents=True, exist_ok=True)
@@ -199,11 +200,15 @@ def document(protocol, out: Path) -> list[Block]:
     blocks += [Heading(2, "Contrasts"),
                Text("One row per prespecified contrast (effects Parquet rows). Effects are "
                     "the contrast column in endpoint units: arm A - arm B, or the weighted "
-                    "sum of the arms' outcomes in a pair; k/n per arm for binary "
+                    "sum of the arms' outcomes in a pair, or a weighted sum of arm "
+                    "differences at several conditions ([condition]) or in several "
+                    "studies ([study/condition: arm A - arm B], a cross-study contrast, "
+                    "whose study column lists its studies); k/n per arm for binary "
                     "endpoints, Wilson 95 % intervals and means for arms A and B of a "
                     "two-arm contrast (A - B in the contrast column); cluster CI: "
-                    "two-level cluster bootstrap 95 %; p: "
-                    "exact sign-flip, Holm within the family; gates: pass, fail, or n/a "
+                    "two-level cluster bootstrap 95 %; p: the test column's (exact "
+                    "sign-flip, or exact Wilcoxon over session tuples), Holm within the "
+                    "family; gates: pass, fail, or n/a "
                     "(not applied by the contrast's gate set)."),
                table(contrasts.contrast_rows(effects), "contrasts", "Prespecified contrasts")]
     blocks.append(Heading(2, "Static authority (Table I analogue)"))
@@ -230,6 +235,7 @@ def document(protocol, out: Path) -> list[Block]:
     blocks += replay_blocks(protocol, figures_dir, FIGURES.as_posix())
     sources = [layout.STUDY_RUNS.format(study=s) for s in studies]
     sources += [layout.STUDY_EFFECTS.format(study=s) for s in studies]
+    sources += [layout.FAMILY_EFFECTS.format(family=f) for f in cross_study]
     sources += [layout.STUDY_BOUNDARY.format(study=s) for s in scans]
     sources += [layout.STUDY_DECISIONS.format(study=s) for s in selector]
     sources += [layout.STUDY_PERTURBATION.format(study=s) for s in audits]

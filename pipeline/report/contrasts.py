@@ -1,13 +1,14 @@
 """The contrast table: one row per prespecified contrast (SPEC §9; paper Sec. IV-V).
 
-Per row: the contrast (arm A - arm B, the weighted sum of a ``weights`` contrast, or the
-condition-weighted sum of arm-difference effects of a ``conditions`` contrast), k/n per
+Per row: the contrast (arm A - arm B, the weighted sum of a ``weights`` contrast, the
+condition-weighted sum of arm-difference effects of a ``conditions`` contrast, or the
+term-weighted sum of per-study arm-difference effects of a cross-study contrast), k/n per
 arm (binary endpoints at one condition), for two-arm contrasts at one condition Wilson
 95 % intervals and arm means, the effect with its two-level cluster-bootstrap interval,
 the test (exact sign-flip at one condition, exact Wilcoxon over session tuples across
-conditions), raw and Holm p (Holm within the claim family), LOSO, every gate and
-``claim_passes``. Every
-value is a column of an effects Parquet row (``analysis.contrasts.contrast_table``).
+conditions or studies), raw and Holm p (Holm within the claim family), LOSO, every gate
+and ``claim_passes``. Every value is a column of an effects Parquet row
+(``analysis.contrasts.contrast_table``, ``cross_study_table``).
 """
 
 import pandas as pd
@@ -44,11 +45,23 @@ def formula(arms, weights) -> str:
     return text
 
 
+def _terms(r: dict) -> list[str]:
+    """``study/condition`` of every term of a cross-study row (empty for other rows)."""
+    return [f"{s}/{c}" for s, c in zip(r["term_studies"], r["conditions"], strict=True)]
+
+
 def contrast_text(r: dict) -> str:
     """The contrast of an effects row as text. One condition: :func:`formula` of its arms.
     Condition-weighted (``conditions``): the condition weights applied to the arm
     difference, e.g. ``0.5*[a35_v11_5] + 0.5*[a35_v12] - 0.5*[a35_v10] - 0.5*[a35_v13]
-    of (preset - natural)``, where [c] is the effect of the arm difference at c."""
+    of (preset - natural)``, where [c] is the effect of the arm difference at c.
+    Cross-study (``term_studies``): the term weights applied to each term's arm
+    difference, e.g. ``[stroke_r20_20_13/a20_v13: preset - natural] -
+    [ends_20_13/a20_v13: preset_both - natural]``."""
+    if len(r["term_studies"]):
+        bracketed = [f"[{t}: {a} - {b}]" for t, a, b in zip(
+            _terms(r), r["term_arms_a"], r["term_arms_b"], strict=True)]
+        return formula(bracketed, list(r["condition_weights"]))
     arms = formula(r["arms"], r["weights"])
     if not len(r["conditions"]):
         return arms
@@ -57,7 +70,10 @@ def contrast_text(r: dict) -> str:
 
 
 def condition_text(r: dict) -> str:
-    """The condition of a row; the conditions, joined by ", ", of a condition-weighted row."""
+    """The condition of a row; the conditions, joined by ", ", of a condition-weighted row;
+    the terms' ``study/condition`` of a cross-study row."""
+    if len(r["term_studies"]):
+        return ", ".join(_terms(r))
     return ", ".join(r["conditions"]) if len(r["conditions"]) else r["condition"]
 
 

@@ -1,5 +1,5 @@
-"""Inputs of the report: run, effects, boundary, decisions and perturbation-audit tables,
-traces, and the condition table.
+"""Inputs of the report: run, effects (per study and per cross-study family), boundary,
+decisions and perturbation-audit tables, traces, and the condition table.
 
 Every Parquet file is refused unless it carries the frozen protocol hash
 (``pipeline.tables.check_same_protocol``).
@@ -94,9 +94,23 @@ def load_perturbation(protocol) -> dict[str, PerturbationAudit]:
     return out
 
 
-def all_effects(studies: dict[str, StudyData]) -> pd.DataFrame:
-    """Every effects row of the profile (column ``study`` added), in profile order."""
+def load_cross_study(protocol) -> dict[str, pd.DataFrame]:
+    """The effects table of every cross-study family, in profile order, with column
+    ``study`` the family's studies joined by ", "."""
+    out = {}
+    for family_id in protocol.cross_study_families:
+        path = Path(layout.FAMILY_EFFECTS.format(family=family_id))
+        studies = ", ".join(protocol.families[family_id]["studies"])
+        out[family_id] = read_checked(path, protocol).assign(study=studies)
+    return out
+
+
+def all_effects(studies: dict[str, StudyData],
+                cross_study: dict[str, pd.DataFrame]) -> pd.DataFrame:
+    """Every effects row of the profile (column ``study`` added): the studies' in profile
+    order, then the cross-study families'."""
     frames = [s.effects for s in studies.values() if not s.effects.empty]
+    frames += [f for f in cross_study.values() if not f.empty]
     return pd.concat(frames, ignore_index=True) if frames else pd.DataFrame(
         columns=["study", "id"])
 

@@ -23,7 +23,7 @@ studies: [static_authority, first_contact_35_13, post_touchdown_35_13, calibrati
           ablation_no_tyre, boundary_scan_stage1, boundary_40_13, selector_lead_35_13]
 claims: [first_contact, post_touchdown, dart_s,
          stroke_r10, stroke_r20, ends_20, ends_35, robust_mass_lo, robust_mass_hi,
-         robust_cog_fwd, cross_geometry_takeoff, cross_geometry_landing,
+         robust_cog_fwd, stroke_monotonic, robust_vs_nominal, cross_geometry_takeoff, cross_geometry_landing,
          cross_geometry_descriptive, nose_down, speed_ladder_takeoff, speed_ladder_landing,
          speed_ladder_valley,
          timing_sweep, timing_confirm, timing_11_5, boundary, landing_loads, factorial_35_16,

@@ -3,7 +3,7 @@
 # states no condition for the stroke rows; its nominal Delta_land of +7.4 deg is the 20 deg
 # both-ends value of the same table, so the stroke and robustness studies use 20 deg / 13 m/s.
 # The rho = 15 % point is study ends_20_13 (arms natural / preset_both). N = 30 = 10 x 3.
-# Monotonicity across the three studies is a cross-study contrast the format cannot state.
+# Monotonicity across the three studies: family stroke_monotonic (cross-study contrasts).
 study: stroke_r10_20_13
 description: >
   20 deg tabletop, 13 m/s, stroke ratio 0.10: natural versus static nose-up preset; 10 sessions x 3 pairs.

@@ -1,4 +1,4 @@
-"""Contrasts across independent conditions (analysis.across; docs/statistics.md §9):
+"""Contrasts across independent terms (analysis.across; docs/statistics.md §9):
 estimate, session tuples and their exact Wilcoxon test against scipy and the committed
 reference values, the per-condition two-level bootstrap against its known moments and
 scipy.stats.bootstrap, and the LOSO check."""
@@ -13,7 +13,7 @@ import pytest
 from scipy import stats
 
 from analysis.across import (
-    condition_contrast,
+    across_contrast,
     contrast_bootstrap,
     contrast_loso,
     session_tuples,
@@ -44,7 +44,7 @@ def _ladder(mu, sessions=10, pairs=3, tau=1.0, sigma=1.0, seed=0):
                          ids=[f"{len(c['weights'])}c-{len(next(iter(c['samples'].values())))}"
                               f"s-{c['alternative']}" for c in REF["across"]])
 def test_reference_tuples_effect_and_wilcoxon(case):
-    res = condition_contrast(_samples(case["samples"]), case["weights"], case["alternative"],
+    res = across_contrast(_samples(case["samples"]), case["weights"], case["alternative"],
                              n_resamples=50, seed=1)
     np.testing.assert_allclose(res.tuples.to_numpy(), case["tuples"], rtol=0, atol=1e-12)
     assert res.effect == pytest.approx(case["effect"], abs=1e-12)
@@ -54,23 +54,23 @@ def test_reference_tuples_effect_and_wilcoxon(case):
 
 def test_effect_is_the_weighted_sum_of_session_equal_effects():
     samples = _ladder({"v10": 13.2, "v11_5": -1.35, "v12": -3.0, "v13": 13.25})
-    res = condition_contrast(samples, GLOBAL, "less", n_resamples=50)
+    res = across_contrast(samples, GLOBAL, "less", n_resamples=50)
     by_hand = sum(w * session_equal_effect(samples[c][0], 0 * samples[c][0],
                                            samples[c][1]).effect for c, w in GLOBAL.items())
     assert res.effect == pytest.approx(by_hand, abs=1e-12)
     assert res.tuples.mean() == pytest.approx(res.effect, abs=1e-12)   # equal S: same L̂
-    assert list(res.condition_effects) == list(GLOBAL)
+    assert list(res.term_effects) == list(GLOBAL)
 
 
 def test_nuisance_shifts_that_leave_the_contrast_change_nothing():
     """Adding δ_c with Σ w_c δ_c = 0 (e.g. one constant everywhere) leaves L̂, the tuples
     and p unchanged: the test does not depend on the per-condition effects."""
     samples = _ladder({"v10": 5.0, "v11_5": 1.0, "v12": 3.0, "v13": 1.0}, seed=4)
-    base = condition_contrast(samples, GLOBAL, "less", n_resamples=50)
+    base = across_contrast(samples, GLOBAL, "less", n_resamples=50)
     for delta in ({"v10": 7, "v11_5": 7, "v12": 7, "v13": 7},
                   {"v10": 10, "v11_5": 4, "v12": 6, "v13": 0}):
         shifted = {c: (d + delta[c], s) for c, (d, s) in samples.items()}
-        res = condition_contrast(shifted, GLOBAL, "less", n_resamples=50)
+        res = across_contrast(shifted, GLOBAL, "less", n_resamples=50)
         assert res.effect == pytest.approx(base.effect, abs=1e-9)
         np.testing.assert_allclose(res.tuples, base.tuples, atol=1e-9)
         assert res.test.pvalue == base.test.pvalue
@@ -78,10 +78,10 @@ def test_nuisance_shifts_that_leave_the_contrast_change_nothing():
 
 def test_all_tuples_negative_give_the_smallest_p():
     samples = _ladder({"v10": 13.2, "v11_5": -1.35, "v12": -3.0, "v13": 13.25}, tau=0.2)
-    res = condition_contrast(samples, GLOBAL, "less", n_resamples=50)
+    res = across_contrast(samples, GLOBAL, "less", n_resamples=50)
     assert (res.tuples < 0).all()
     assert res.test.pvalue == 2.0 ** -10
-    assert condition_contrast(samples, GLOBAL, "two-sided", n_resamples=50).test.pvalue \
+    assert across_contrast(samples, GLOBAL, "two-sided", n_resamples=50).test.pvalue \
         == 2 * 2.0 ** -10
 
 
@@ -89,7 +89,7 @@ def test_a_session_without_partner_is_left_out_and_counted():
     samples = _ladder({"v12": -3.0, "v11_5": -1.35}, seed=2)
     d, s = samples["v12"]
     samples["v12"] = (d[s != 4], s[s != 4])
-    res = condition_contrast(samples, {"v12": 1, "v11_5": -1}, "less", n_resamples=50)
+    res = across_contrast(samples, {"v12": 1, "v11_5": -1}, "less", n_resamples=50)
     assert list(res.tuples.index) == [1, 2, 3, 5, 6, 7, 8, 9, 10]
     assert res.n_unmatched_sessions == 1
     assert res.test.n_nonzero + res.test.n_zero == 9
@@ -177,9 +177,9 @@ def test_loso_leaves_out_one_session_of_one_condition():
 def test_bad_weights_are_refused(weights, match):
     samples = _ladder({"a": 0.0, "b": 0.0})
     with pytest.raises(ValueError, match=match):
-        condition_contrast(samples, weights)
+        across_contrast(samples, weights)
 
 
 def test_samples_and_weights_must_name_the_same_conditions():
-    with pytest.raises(ValueError, match="same conditions"):
-        condition_contrast(_ladder({"a": 0.0, "b": 0.0}), {"a": 1, "c": -1})
+    with pytest.raises(ValueError, match="same terms"):
+        across_contrast(_ladder({"a": 0.0, "b": 0.0}), {"a": 1, "c": -1})

@@ -13,7 +13,7 @@ def test_analysis_imports_no_simulator_or_pipeline():
     code = (
         "import sys\n"
         "import analysis, analysis.stats, analysis.cfc, analysis.endpoints, analysis.contrasts\n"
-        "import analysis.across, analysis.condition_contrasts\n"
+        "import analysis.across, analysis.condition_contrasts, analysis.cross_study\n"
         "bad = sorted(m for m in sys.modules if m.split('.')[0] in "
         "('pybullet', 'pybullet_data', 'sim', 'pipeline', 'snakemake'))\n"
         "print(bad)\n"

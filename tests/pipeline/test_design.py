@@ -107,3 +107,40 @@ def test_condition_weighted_contrast_states_its_test_and_bound(protocol_dir):
 def test_condition_weighted_contrast_with_too_few_sessions_is_refused(protocol_dir):
     with pytest.raises(ProtocolError, match=r"\(wilcoxon-session-tuples\): S = 4"):
         design.check(_condition_weighted_ci(protocol_dir, sessions=4))
+
+
+def _cross_study_ci(protocol_dir, ladder_sessions, jump_sessions, alternative):
+    """ci_cross_study's contrast (terms in ci_ladder and ci_jump) made confirmatory, with
+    the two studies at the given S."""
+    for study, sessions in (("ci_ladder", ladder_sessions), ("ci_jump", jump_sessions)):
+        edit_yaml(protocol_dir / "studies" / f"{study}.yaml",
+                  lambda d, s=sessions: d.update(sessions=s))
+    edit_yaml(protocol_dir / "claims" / "ci_cross_study.yaml",
+              lambda d: d["contrasts"][0].update(status="confirmatory", gates="confirmatory",
+                                                 alternative=alternative))
+    return protocol.load("ci", protocol_dir)
+
+
+def _cross_row(rows):
+    return next(r for r in rows if r["contrast"] == "ci_x_takeoff_pitch_ladder_vs_jump")
+
+
+def test_cross_study_contrast_counts_the_tuples_of_its_smallest_study(protocol_dir):
+    """J = min S over the terms' studies (session labels 1..S in each): ci_ladder at 8,
+    ci_jump at 6 give 6 tuples, one-sided p_min 2^-6."""
+    row = _cross_row(design.check(_cross_study_ci(protocol_dir, 8, 6, "greater")))
+    assert (row["test"], row["sessions"], row["family_size"]) == (
+        "wilcoxon-session-tuples", 6, 1)
+    assert row["p_min"] == 2.0 ** -6 and row["reachable"]
+
+
+def test_cross_study_contrast_that_cannot_reach_alpha_is_refused(protocol_dir):
+    """ci_ladder at 4 sessions caps the tuples at 4 whatever ci_jump has: two-sided p_min
+    2/2^4 = 0.125."""
+    proto = _cross_study_ci(protocol_dir, 4, 10, "two-sided")
+    with pytest.raises(ProtocolError) as info:
+        design.check(proto)
+    assert info.value.file.endswith("claims/ci_cross_study.yaml")
+    assert (info.value.field, info.value.rule) == ("contrasts[0]", "design cannot reach alpha")
+    assert "(wilcoxon-session-tuples): S = 4 sessions" in info.value.detail
+    assert "0.125" in info.value.detail

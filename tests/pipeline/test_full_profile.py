@@ -79,3 +79,36 @@ def test_valley_contrasts_are_the_condition_weighted_reading_of_the_paper():
     claim = next(c for c in claims.paper_claims(proto) if c["id"] == "speed_ladder_valley")
     assert claim["contrasts"] == ["sl_valley_global", "sl_valley_local"]
     assert claim["expected_sign"] == -1
+
+
+def test_stroke_monotonicity_and_robustness_versus_nominal_are_cross_study_contrasts():
+    """Paper Sec. V-C, Table I: the rho = 15 % point is ends_20_13's preset_both arm; the
+    two adjacent gain differences per endpoint are one-sided and confirmatory (Holm bound
+    4 x 2^-10 over 10 session tuples); each robustness variant minus the nominal gain is
+    two-sided and descriptive; paper.yaml maps them to stroke_scaling and
+    platform_robustness."""
+    proto = protocol.load("full", REPO / "protocol")
+    assert {"stroke_monotonic", "robust_vs_nominal"} <= set(proto.cross_study_families)
+    rows = {r["contrast"]: r for r in design.design_rows(proto)}
+    monotonic = {s["id"]: s for s in proto.cross_study_contrasts("stroke_monotonic")}
+    nominal = {"study": "ends_20_13", "condition": "a20_v13", "arm_a": "preset_both",
+               "arm_b": "natural"}
+    for cid, spec in monotonic.items():
+        assert (spec["status"], spec["alternative"]) == ("confirmatory", "greater")
+        assert rows[cid]["holm_bound"] == 4 / 2**10
+        weights = {t["study"]: t["weight"] for t in spec["terms"]}
+        assert weights == ({"ends_20_13": 1, "stroke_r10_20_13": -1} if "r15_vs_r10" in cid
+                           else {"stroke_r20_20_13": 1, "ends_20_13": -1})
+        assert {k: v for k, v in next(t for t in spec["terms"]
+                                      if t["study"] == "ends_20_13").items()
+                if k != "weight"} == nominal
+    for spec in proto.cross_study_contrasts("robust_vs_nominal"):
+        assert (spec["status"], spec["alternative"], spec["endpoint"]) == (
+            "descriptive", "two-sided", "first_contact_pitch_rad")
+        assert [t["weight"] for t in spec["terms"]] == [1, -1]
+        assert spec["terms"][0]["study"].startswith("robust_")
+        assert {k: v for k, v in spec["terms"][1].items() if k != "weight"} == nominal
+    claims_by_id = {c["id"]: c for c in claims.paper_claims(proto)}
+    assert set(monotonic) <= set(claims_by_id["stroke_scaling"]["contrasts"])
+    assert {s["id"] for s in proto.cross_study_contrasts("robust_vs_nominal")} <= set(
+        claims_by_id["platform_robustness"]["contrasts"])

@@ -275,3 +275,113 @@ def test_condition_weighted_contrast_reaches_the_spec(protocol_dir):
     (spec,) = protocol.load("ci", protocol_dir).contrasts("ci_static")
     assert spec["conditions"] == {"flat_v1": 0.5, "flat_v0": -0.5} and "condition" not in spec
     assert (spec["arm_a"], spec["arm_b"]) == ("nose_up", "neutral")
+
+
+CROSS = "claims/ci_cross_study.yaml"
+
+
+def _cross(change):
+    """``change(family)`` of claims/ci_cross_study.yaml (studies ci_ladder, ci_jump; one
+    contrast with terms ci_ladder/a20_r1_v8 and ci_jump/a20_r1_v8, preset - natural)."""
+    return lambda protocol_dir: edit_yaml(protocol_dir / CROSS, change)
+
+
+def _term(k, **values):
+    return _cross(lambda d: d["contrasts"][0]["terms"][k].update(values))
+
+
+def _terms(change):
+    return _cross(lambda d: change(d["contrasts"][0]["terms"]))
+
+
+@pytest.mark.parametrize(("edit", "file", "field", "rule", "detail"), [
+    (_cross(lambda d: d.update(study="ci_jump")), CROSS, "studies", "schema rule 'not'",
+     "either study (one study) or studies"),
+    (_cross(lambda d: d.update(studies=["ci_jump"])), CROSS, "studies",
+     "schema rule 'minItems'", "is too short"),
+    (_cross(lambda d: d["studies"].append("ci_nowhere")), CROSS, "studies[2]",
+     "unknown study", "'ci_nowhere' is not a study of profile 'ci'"),
+    (_cross(lambda d: d["studies"].append("ci_static")), CROSS, "studies[2]",
+     "study used by no term", "'ci_static'"),
+    (_term(0, study="ci_static"), CROSS, "contrasts[0].terms[0].study",
+     "study not in the family", "'ci_static' is not in studies (ci_ladder, ci_jump)"),
+    (_term(0, condition="a20_r1_v9"), CROSS, "contrasts[0].terms[0].condition",
+     "unknown condition", "'a20_r1_v9' is not a condition of study 'ci_ladder'"),
+    (_term(1, arm_b="dart"), CROSS, "contrasts[0].terms[1].arm_b", "unknown arm",
+     "'dart' is not an arm of study 'ci_jump'"),
+    (_term(1, arm_b="preset"), CROSS, "contrasts[0].terms[1].arm_b",
+     "arms of a term must differ", "both are 'preset'"),
+    (_term(1, weight=-0.5), CROSS, "contrasts[0].terms", "weights must sum to zero",
+     "sum is 0.5 over terms[0]: 1, terms[1]: -0.5"),
+    (_term(1, weight=0), CROSS, "contrasts[0].terms[1].weight", "schema rule 'not'",
+     "nonzero; leave the term out"),
+    (_term(1, study="ci_ladder"), CROSS, "contrasts[0].terms[1]", "duplicate term",
+     "also terms[0]"),
+    (_terms(lambda t: t[1].update(study="ci_ladder", condition="a20_r1_v7_5")), CROSS,
+     "contrasts[0].terms", "a cross-study contrast spans at least two studies",
+     "every term is of study 'ci_ladder'"),
+    (_terms(lambda t: t.pop()), CROSS, "contrasts[0].terms", "schema rule 'minItems'",
+     "is too short"),
+    (_term(0, endpoint="takeoff_pitch_rad"), CROSS, "contrasts[0].terms[0].endpoint",
+     "schema rule 'additionalProperties'", "'endpoint' was unexpected"),
+    (_cross(lambda d: d["contrasts"][0].update(arm_a="preset")), CROSS,
+     "contrasts[0].arm_a", "schema rule 'not'", "arms in each of its terms"),
+    (_cross(lambda d: d["contrasts"][0].update(gates="strict")), CROSS,
+     "contrasts[0].gates", "unknown gate set", "'strict'"),
+    (_cross(lambda d: d["contrasts"].append(
+        {"id": "ci_x_plain", "status": "descriptive", "condition": "a20_r1_v8",
+         "arm_a": "preset", "arm_b": "natural", "endpoint": "takeoff_pitch_rad",
+         "alternative": "two-sided", "gates": "descriptive"})), CROSS, "contrasts[1]",
+     "a cross-study family holds cross-study contrasts", "contrast 'ci_x_plain' has no terms"),
+    (_cross(lambda d: d["contrasts"][0].update(id="ci_takeoff_pitch_preset_vs_natural")),
+     CROSS, "contrasts[0].id", "duplicate contrast id", "claims/ci_jump.yaml"),
+], ids=["study_and_studies", "one_study", "unknown_study", "unused_study",
+        "term_study_not_in_family", "unknown_condition", "unknown_arm", "same_arms", "sum",
+        "zero", "duplicate_term", "one_study_in_terms", "one_term",
+        "endpoint_in_term", "arm_beside_terms", "unknown_gates", "plain_contrast",
+        "duplicate_id"])
+def test_bad_cross_study_family_names_the_field(protocol_dir, edit, file, field, rule,
+                                                detail):
+    edit(protocol_dir)
+    err = _refused(protocol_dir)
+    assert err.file.endswith(file)
+    assert (err.field, err.rule) == (field, rule)
+    assert detail in err.detail
+
+
+def test_cross_study_term_at_a_located_condition_is_refused(protocol_dir):
+    edit_yaml(protocol_dir / CROSS, lambda d: (
+        d.update(studies=["ci_stage2", "ci_jump"]),
+        d["contrasts"][0]["terms"][0].update(study="ci_stage2", condition="located_gap",
+                                             arm_a="static_dart", arm_b="dart")))
+    err = _refused(protocol_dir)
+    assert (err.field, err.rule) == ("contrasts[0].terms[0].condition",
+                                     "a cross-study term needs a fixed condition")
+    assert "'located_gap' of study 'ci_stage2' is located from stage 1" in err.detail
+
+
+def test_terms_in_a_family_of_one_study_are_refused(protocol_dir):
+    def to_terms(d):
+        contrast = d["contrasts"][0]
+        for key in ("condition", "arm_a", "arm_b"):
+            contrast.pop(key)
+        contrast["terms"] = [
+            {"study": "ci_jump", "condition": "a20_r1_v8", "arm_a": "preset",
+             "arm_b": "natural", "weight": 1},
+            {"study": "ci_ladder", "condition": "a20_r1_v8", "arm_a": "preset",
+             "arm_b": "natural", "weight": -1}]
+    edit_yaml(protocol_dir / "claims" / "ci_jump.yaml", to_terms)
+    err = _refused(protocol_dir)
+    assert err.file.endswith("claims/ci_jump.yaml")
+    assert (err.field, err.rule) == ("contrasts[0].terms", "terms need a cross-study family")
+
+
+def test_cross_study_contrast_reaches_the_spec():
+    proto = protocol.load("ci", REPO / "protocol")
+    assert proto.cross_study_families == ["ci_cross_study"]
+    (spec,) = proto.cross_study_contrasts("ci_cross_study")
+    assert spec["family"] == "ci_cross_study" and spec["gates"] == proto.gate_sets["descriptive"]
+    assert [(t["study"], t["weight"]) for t in spec["terms"]] == [("ci_ladder", 1),
+                                                                   ("ci_jump", -1)]
+    assert all(s["id"] != spec["id"] for study in proto.studies
+               for s in proto.contrasts(study))

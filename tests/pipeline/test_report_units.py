@@ -5,7 +5,7 @@ import math
 import pandas as pd
 import pytest
 
-from analysis.contrasts import contrast_table
+from analysis.contrasts import contrast_table, cross_study_table
 from pipeline import protocol
 from pipeline.errors import ProtocolError
 from pipeline.report import claims, contrasts, figure_data, latex, markdown, static
@@ -97,8 +97,35 @@ def test_contrast_rows_show_a_condition_weighted_row_as_its_formula():
         "across (descriptive, [c] - [e] of (a - b)): effect +0.75 [")
     assert contrasts.contrast_text({"arms": ["p", "n"], "weights": [1.0, -1.0],
                                     "conditions": ["v11_5", "v12", "v10", "v13"],
-                                    "condition_weights": [0.5, 0.5, -0.5, -0.5]}) == (
+                                    "condition_weights": [0.5, 0.5, -0.5, -0.5],
+                                    "term_studies": []}) == (
         "0.5*[v11_5] + 0.5*[v12] - 0.5*[v10] - 0.5*[v13] of (p - n)")
+
+
+def test_contrast_rows_show_a_cross_study_row_as_its_terms():
+    """Study s1 (a - b = 1, 1, 1, 0 in sessions 1, 1, 2, 2) and study s2 (arms p, q, all
+    0): the cross-study row [s1/c: a - b] - [s2/c: p - q] has effect 0.75, the tuple test,
+    no arms of its own and both terms in the condition column."""
+    s2 = _runs([0, 0, 0, 0], [0, 0, 0, 0]).replace({"arm": {"a": "p", "b": "q"}})
+    spec = {"id": "x", "family": "f", "status": "descriptive", "endpoint": "ok",
+            "alternative": "two-sided", "gates": DESCRIPTIVE_GATES, "terms": [
+                {"study": "s1", "condition": "c", "arm_a": "a", "arm_b": "b", "weight": 1},
+                {"study": "s2", "condition": "c", "arm_a": "p", "arm_b": "q", "weight": -1}]}
+    effects = cross_study_table({"s1": _runs([1, 1, 1, 0], [0, 0, 0, 0]), "s2": s2}, [spec],
+                                n_resamples=50).assign(study="s1, s2")
+    view = contrasts.contrast_rows(effects).iloc[0]
+    assert view["contrast"] == "[s1/c: a - b] - [s2/c: p - q]"
+    assert view["condition"] == "s1/c, s2/c" and view["study"] == "s1, s2"
+    assert view["test"] == "wilcoxon-session-tuples" and view["k/n"] == ""
+    assert view["effect"] == pytest.approx(0.75) and view["Wilson A"] == ""
+    assert claims.describe_row(effects.iloc[0].to_dict()).startswith(
+        "x (descriptive, [s1/c: a - b] - [s2/c: p - q]): effect +0.75 [")
+    assert contrasts.contrast_text({"term_studies": ["u", "v", "w"],
+                                    "conditions": ["c1", "c1", "c2"],
+                                    "term_arms_a": ["a", "a", "p"],
+                                    "term_arms_b": ["b", "b", "q"],
+                                    "condition_weights": [0.5, 0.5, -1.0]}) == (
+        "0.5*[u/c1: a - b] + 0.5*[v/c1: a - b] - [w/c2: p - q]")
 
 
 def test_arm_counts_are_empty_for_a_continuous_endpoint_or_no_pairs():

@@ -137,9 +137,11 @@ LADDER_D = {"a20_r1_v8": {1: [0.3, 0.1], 2: [0.2, 0.2], 3: [0.4, 0.0], 4: [0.1, 
             "a20_r1_v9": {1: [0.0, 0.0], 2: [0.1, 0.3], 3: [0.1, 0.1], 4: [-0.1, 0.1]}}
 
 
-def _ladder_runs() -> pd.DataFrame:
+def _ladder_runs(by_condition=LADDER_D) -> pd.DataFrame:
+    """A ci_jump-like run table: per condition and session the preset-minus-natural
+    takeoff pitch of its pairs (natural 0)."""
     rows = []
-    for condition, sessions in LADDER_D.items():
+    for condition, sessions in by_condition.items():
         for session, ds in sessions.items():
             for pair, d in enumerate(ds, start=1):
                 for arm, y in (("preset", d), ("natural", 0.0)):
@@ -185,3 +187,84 @@ def test_condition_weighted_contrast_round_trip_through_the_effects_cli(protocol
     assert claims.describe_row(row).startswith(
         "ci_speed_contrast (descriptive, [a20_r1_v9] - [a20_r1_v8] of (preset - natural)): "
         "effect -5.73 deg")
+
+
+def _cross_runs(sessions: dict) -> pd.DataFrame:
+    """A run table at a20_r1_v8 (:func:`_ladder_runs` of one condition)."""
+    return _ladder_runs({"a20_r1_v8": sessions})
+
+
+def _cross_effects(protocol_dir, tmp_path, frames: dict, family="ci_cross_study"):
+    """Freeze the ci profile in the temp copy, write each run table with the provenance of a
+    run table of its study, run ``python -m pipeline cross-effects``; the exit status and
+    the output path."""
+    from pipeline.__main__ import main
+
+    freeze.freeze(protocol_dir, profiles=["ci"])
+    proto = protocol.load("ci", protocol_dir)
+    paths = []
+    for study, frame in frames.items():
+        path = tmp_path / f"{study}.parquet"
+        seeds = {f"a20_r1_v8/{s}": 100 + s for s in sorted(set(frame["session"]))}
+        provenance.write_table(frame, path, {"protocol_sha256": proto.sha256, "study": study,
+                                             "session_seeds": seeds})
+        paths.append(str(path))
+    out = tmp_path / "effects.parquet"
+    code = main(["--protocol-dir", str(protocol_dir), "cross-effects", "--profile", "ci",
+                 "--family", family, "--runs", *paths, "--out", str(out)])
+    return code, out
+
+
+LADDER_V8 = {1: [0.3, 0.1], 2: [0.2, 0.2], 3: [0.4, 0.0], 4: [0.1, 0.1]}
+JUMP_V8 = {1: [0.0, 0.0], 2: [0.1, 0.3], 3: [0.1, 0.1], 4: [-0.1, 0.1]}
+
+
+def test_cross_study_contrast_round_trip_through_the_cross_effects_cli(protocol_dir,
+                                                                      tmp_path):
+    """ci_cross_study's contrast (ci_ladder minus ci_jump, preset - natural takeoff pitch)
+    from two run tables through ``python -m pipeline cross-effects``, Parquet, provenance
+    and the report rows, against a hand computation."""
+    from pipeline.report import claims, contrasts
+
+    code, out = _cross_effects(protocol_dir, tmp_path, {"ci_jump": _cross_runs(JUMP_V8),
+                                                        "ci_ladder": _cross_runs(LADDER_V8)})
+    assert code == 0
+    (row,) = pq.read_table(out).to_pandas().assign(study="ci_ladder, ci_jump").to_dict(
+        "records")
+    # session means ladder 0.2, 0.2, 0.2, 0.1 (theta 0.175); jump 0, 0.2, 0.1, 0 (0.075);
+    # tuples ladder - jump: 0.2, 0, 0.1, 0.1 -> zero dropped, ranks 3, 1.5, 1.5, all
+    # positive: exact two-sided p = 2 x 1/8
+    assert list(row["term_studies"]) == ["ci_ladder", "ci_jump"]
+    assert list(row["condition_effects"]) == pytest.approx([0.175, 0.075])
+    assert list(row["session_effects"]) == pytest.approx([0.2, 0.0, 0.1, 0.1])
+    assert row["effect"] == pytest.approx(0.1) and row["test"] == "wilcoxon-session-tuples"
+    assert row["p_raw"] == pytest.approx(0.25) and row["p_holm"] == pytest.approx(0.25)
+    assert row["n_pairs"] == 16 and row["gates_pass"] and row["family"] == "ci_cross_study"
+    prov = provenance.read_provenance(out)
+    assert (prov["family"], prov["studies"]) == ("ci_cross_study", ["ci_ladder", "ci_jump"])
+    assert prov["session_seeds"]["ci_ladder/a20_r1_v8/4"] == 104
+    assert len(prov["session_seeds"]) == 8 and "bootstrap" in prov and "alpha" in prov
+    view = contrasts.contrast_rows(pd.DataFrame([row])).iloc[0]
+    assert view["contrast"] == ("[ci_ladder/a20_r1_v8: preset - natural] - "
+                                "[ci_jump/a20_r1_v8: preset - natural]")
+    assert claims.describe_row(row).startswith(
+        "ci_x_takeoff_pitch_ladder_vs_jump (descriptive, [ci_ladder/a20_r1_v8: preset - "
+        "natural] - [ci_jump/a20_r1_v8: preset - natural]): effect +5.73 deg")
+
+
+@pytest.mark.parametrize(("frames", "family", "message"), [
+    ({"ci_jump": JUMP_V8}, "ci_cross_study",
+     "claims/ci_cross_study.yaml: field 'studies': run table missing: no --runs table of "
+     "ci_ladder"),
+    ({"ci_jump": JUMP_V8, "ci_static": JUMP_V8}, "ci_cross_study",
+     "ci_static.parquet: field 'dart_s.provenance.study': not one run table per study of "
+     "the family"),
+    ({"ci_jump": JUMP_V8, "ci_ladder": LADDER_V8}, "ci_jump",
+     "claims/ci_jump.yaml: field 'studies': not a cross-study family"),
+])
+def test_cross_effects_refuses_the_wrong_run_tables(protocol_dir, tmp_path, capsys, frames,
+                                                    family, message):
+    frames = {study: _cross_runs(sessions) for study, sessions in frames.items()}
+    code, out = _cross_effects(protocol_dir, tmp_path, frames, family)
+    assert code == 2 and not out.exists()
+    assert message in capsys.readouterr().err

@@ -31,8 +31,11 @@ def _text(caption_html: str) -> str:
 
 
 def _contrast_ids(workdir):
+    """Every prespecified contrast of the ci profile: of its studies and of its cross-study
+    families."""
     proto = protocol.load("ci", workdir / "protocol")
-    return [c["id"] for s in proto.studies for c in proto.contrasts(s)]
+    return [*(c["id"] for s in proto.studies for c in proto.contrasts(s)),
+            *(c["id"] for f in proto.cross_study_families for c in proto.cross_study_contrasts(f))]
 
 
 def test_report_files_exist(ci_run):

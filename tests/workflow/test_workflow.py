@@ -9,6 +9,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pyarrow.parquet as pq
 import pytest
 
@@ -62,6 +63,7 @@ def test_outputs_exist_and_carry_the_frozen_hash(ci_run):
                  layout.STUDY_PERTURBATION.format(study="ci_calibration")}
     expected |= {layout.STUDY_BOUNDARY.format(study=s)
                  for s in _protocol(ci_run).boundary_studies}
+    expected |= {layout.FAMILY_EFFECTS.format(family="ci_cross_study")}
     assert {str(p) for p in parquet_files(ci_run)} == expected
     for path in parquet_files(ci_run):
         prov = read_provenance(ci_run / path)
@@ -80,6 +82,28 @@ def test_outputs_exist_and_carry_the_frozen_hash(ci_run):
                                    "ci_first_contact_ok_preset_vs_natural"]
     report = (ci_run / layout.REPORT).read_text()
     assert sha in report and "ci_takeoff_pitch_preset_vs_natural" in report
+
+
+def test_cross_study_effects_combine_the_run_tables_of_both_studies(ci_run):
+    """ci_cross_study's row: its ci_jump term is the per-study takeoff-pitch row of ci_jump
+    (same arms, condition and endpoint), its tuples are ci_ladder's session effects at
+    8 m/s minus ci_jump's, and it records both studies' session seeds."""
+    path = ci_run / layout.FAMILY_EFFECTS.format(family="ci_cross_study")
+    (row,) = pq.read_table(path).to_pandas().to_dict("records")
+    jump = pq.read_table(ci_run / layout.STUDY_EFFECTS.format(study="ci_jump")).to_pandas()
+    jump = jump.set_index("id").loc["ci_takeoff_pitch_preset_vs_natural"]
+    assert list(row["term_studies"]) == ["ci_ladder", "ci_jump"]
+    assert row["condition_effects"][1] == pytest.approx(jump["effect"], abs=1e-12)
+    ladder = pq.read_table(ci_run / layout.STUDY_RUNS.format(study="ci_ladder")).to_pandas()
+    ladder = ladder[ladder["condition"] == "a20_r1_v8"].pivot_table(
+        index="session", columns="arm", values="takeoff_pitch_rad")
+    by_session = (ladder["preset"] - ladder["natural"]).to_numpy()
+    assert list(row["session_effects"]) == pytest.approx(
+        list(by_session - np.array(jump["session_effects"])), abs=1e-12)
+    assert row["effect"] == pytest.approx(by_session.mean() - jump["effect"], abs=1e-12)
+    prov = read_provenance(path)
+    assert prov["studies"] == ["ci_ladder", "ci_jump"]
+    assert {k.split("/")[0] for k in prov["session_seeds"]} == {"ci_ladder", "ci_jump"}
 
 
 def test_boundary_scan_has_one_row_per_grid_point_and_is_locked(ci_run):

@@ -52,6 +52,11 @@ def study_inputs(template):
     return inputs
 
 
+def family_runs(wildcards):
+    """Input function: the run tables of a cross-study family's studies."""
+    return expand(layout.STUDY_RUNS, study=PROTOCOL.families[wildcards.family]["studies"])
+
+
 def pending_sources():
     """The boundary studies whose stage-1 pick a located condition still waits for (no
     entry in protocol/stage2.lock). While there are any, this invocation builds stage 1

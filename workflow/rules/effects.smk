@@ -1,4 +1,6 @@
-"""Effects: preregistered contrasts of a study (analysis.contrasts.contrast_table)."""
+"""Effects: preregistered contrasts of a study (analysis.contrasts.contrast_table), and of
+each cross-study family over the run tables of its studies
+(analysis.contrasts.cross_study_table)."""
 
 
 rule effects:
@@ -20,3 +22,26 @@ rule effects:
     shell:
         "{params.python} -m pipeline effects --profile {params.profile} --study {wildcards.study}"
         " --runs {input.runs} --out {output} > {log} 2>&1"
+
+
+rule cross_study_effects:
+    input:
+        CHECK,
+        runs=family_runs,
+        code=ANALYSIS_CODE + PIPELINE_CODE,
+    output:
+        layout.FAMILY_EFFECTS,
+    params:
+        python=PYTHON,
+        profile=PROFILE,
+    log:
+        log_file("cross_study_effects", "{family}"),
+    wildcard_constraints:
+        family=one_of(PROTOCOL.cross_study_families),
+    threads: 1
+    resources:
+        mem_mb=2000,
+        runtime=10,
+    shell:
+        "{params.python} -m pipeline cross-effects --profile {params.profile}"
+        " --family {wildcards.family} --runs {input.runs} --out {output} > {log} 2>&1"

@@ -13,6 +13,7 @@ rule report:
         CHECK,
         runs=expand(layout.STUDY_RUNS, study=list(PROTOCOL.studies)),
         effects=expand(layout.STUDY_EFFECTS, study=list(PROTOCOL.studies)),
+        cross_study=expand(layout.FAMILY_EFFECTS, family=PROTOCOL.cross_study_families),
         boundary=expand(layout.STUDY_BOUNDARY, study=PROTOCOL.boundary_studies),
         decisions=expand(layout.STUDY_DECISIONS, study=PROTOCOL.selector_studies),
         perturbation=expand(layout.STUDY_PERTURBATION, study=PROTOCOL.perturbation_studies),

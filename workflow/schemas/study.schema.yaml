@@ -18,7 +18,7 @@ properties:
   study:
     allOf:
       - $ref: "#/$defs/id"
-      - not: {enum: [traces, sessions, specs, logs, protocol, report, replays]}
+      - not: {enum: [traces, sessions, specs, logs, protocol, report, replays, cross_study]}
     description: equals the file name; not a name reserved by results/
   description: {type: string, minLength: 1}
   seed:
