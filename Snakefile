@@ -45,6 +45,7 @@ localrules:
     calibration_tables,
     gate_table,
     effects,
+    cross_study_effects,
     decisions,
     perturbation_audit,
     branch_fidelity,
