@@ -28,6 +28,25 @@ COUNT_COLUMNS = tuple(f"n_{col[len('wheel_'):]}" for col in HARD_LIMIT_GATES.val
 OPTIONAL_TEXT = ("description", "note", "label")
 
 
+def check_spec_fields(m, required: tuple[str, ...], allowed: tuple[str, ...] = (),
+                      hint: str = "") -> str:
+    """The id of contrast spec ``m`` after checking that it is a mapping with every
+    ``required`` field and none beyond ``required``, ``allowed``, ``gates`` and
+    :data:`OPTIONAL_TEXT`; a ValueError names the missing or unknown fields (``hint``, if
+    given, says what the kind takes instead)."""
+    if not isinstance(m, Mapping):
+        raise ValueError(f"contrast spec must be a mapping, got {type(m).__name__}")
+    cid = m.get("id", "<no id>")
+    missing = [k for k in required if k not in m]
+    if missing:
+        raise ValueError(f"contrast {cid}: missing field(s) {missing}")
+    unknown = sorted(set(m) - {*required, *allowed, "gates", *OPTIONAL_TEXT})
+    if unknown:
+        raise ValueError(f"contrast {cid}: unknown field(s) {unknown}"
+                         + (f" ({hint})" if hint else ""))
+    return cid
+
+
 def check_status_alternative(m: Mapping, cid: str) -> None:
     """``status`` is one of :data:`STATUSES`, ``alternative`` one of ``ALTERNATIVES``."""
     if m["status"] not in STATUSES:

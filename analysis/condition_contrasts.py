@@ -24,7 +24,7 @@ import pandas as pd
 
 from ._across_rows import across_row
 from ._checks import check_weights
-from ._gates import OPTIONAL_TEXT, check_status_alternative, parse_gates
+from ._gates import check_spec_fields, check_status_alternative, parse_gates
 from ._pairing import pair_runs
 
 
@@ -65,16 +65,10 @@ class ConditionContrastSpec:
         """Validate one spec mapping; every problem is a ValueError naming the field."""
         if isinstance(m, cls):
             return m
-        cid = m.get("id", "<no id>")
-        required = ("id", "family", "status", "conditions", "arm_a", "arm_b", "endpoint",
-                    "alternative")
-        missing = [k for k in required if k not in m]
-        if missing:
-            raise ValueError(f"contrast {cid}: missing field(s) {missing}")
-        unknown = sorted(set(m) - {*required, "gates", *OPTIONAL_TEXT})
-        if unknown:
-            raise ValueError(f"contrast {cid}: unknown field(s) {unknown} (a "
-                             "condition-weighted contrast takes conditions with arm_a/arm_b)")
+        cid = check_spec_fields(
+            m, ("id", "family", "status", "conditions", "arm_a", "arm_b", "endpoint",
+                "alternative"),
+            hint="a condition-weighted contrast takes conditions with arm_a/arm_b")
         check_status_alternative(m, cid)
         if m["arm_a"] == m["arm_b"]:
             raise ValueError(f"contrast {cid}: arm_a and arm_b are both {m['arm_a']!r}")

@@ -32,6 +32,7 @@ from ._gates import (
     COUNT_COLUMNS,
     GATE_COLUMNS,
     OPTIONAL_TEXT,
+    check_spec_fields,
     check_speed_column,
     check_status_alternative,
     gate_results,
@@ -96,20 +97,14 @@ class ContrastSpec:
             return m
         if not isinstance(m, Mapping):
             raise ValueError(f"contrast spec must be a mapping, got {type(m).__name__}")
-        cid = m.get("id", "<no id>")
-        required = ("id", "family", "status", "condition", "endpoint", "alternative")
-        missing = [k for k in required if k not in m]
         two_arm = "arm_a" in m or "arm_b" in m
         if "weights" in m and two_arm:
-            raise ValueError(f"contrast {cid}: give either arm_a/arm_b or weights, not both")
-        if "weights" not in m:
-            missing += [k for k in ("arm_a", "arm_b") if k not in m]
-        if missing:
-            raise ValueError(f"contrast {cid}: missing field(s) {missing}")
-        unknown = sorted(set(m) - {*required, "arm_a", "arm_b", "weights", "gates",
-                                   *OPTIONAL_TEXT})
-        if unknown:
-            raise ValueError(f"contrast {cid}: unknown field(s) {unknown}")
+            raise ValueError(f"contrast {m.get('id', '<no id>')}: give either arm_a/arm_b "
+                             "or weights, not both")
+        arms = () if "weights" in m else ("arm_a", "arm_b")
+        cid = check_spec_fields(
+            m, ("id", "family", "status", "condition", "endpoint", "alternative", *arms),
+            allowed=("arm_a", "arm_b", "weights"))
         check_status_alternative(m, cid)
         if two_arm:
             if m["arm_a"] == m["arm_b"]:

@@ -28,7 +28,7 @@ import pandas as pd
 
 from ._across_rows import across_row
 from ._checks import check_weights
-from ._gates import OPTIONAL_TEXT, check_status_alternative, parse_gates
+from ._gates import check_spec_fields, check_status_alternative, parse_gates
 from ._pairing import pair_runs
 
 TERM_FIELDS = ("study", "condition", "arm_a", "arm_b", "weight")
@@ -74,17 +74,9 @@ class CrossStudySpec:
         """Validate one spec mapping; every problem is a ValueError naming the field."""
         if isinstance(m, cls):
             return m
-        if not isinstance(m, Mapping):
-            raise ValueError(f"contrast spec must be a mapping, got {type(m).__name__}")
-        cid = m.get("id", "<no id>")
-        required = ("id", "family", "status", "terms", "endpoint", "alternative")
-        missing = [k for k in required if k not in m]
-        if missing:
-            raise ValueError(f"contrast {cid}: missing field(s) {missing}")
-        unknown = sorted(set(m) - {*required, "gates", *OPTIONAL_TEXT})
-        if unknown:
-            raise ValueError(f"contrast {cid}: unknown field(s) {unknown} (a cross-study "
-                             "contrast gives study, condition and arms in each term)")
+        cid = check_spec_fields(
+            m, ("id", "family", "status", "terms", "endpoint", "alternative"),
+            hint="a cross-study contrast gives study, condition and arms in each term")
         check_status_alternative(m, cid)
         terms = _parse_terms(m["terms"], cid)
         return cls(str(m["id"]), str(m["family"]), m["status"], str(m["endpoint"]),

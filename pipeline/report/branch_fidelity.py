@@ -110,7 +110,7 @@ def _selector_text(provenance: Mapping) -> str:
 
 def section(audits: Mapping, table) -> list:
     """Report blocks of the branch-fidelity section: per calibration study with the audit
-    (``audits`` maps study id to ``inputs.BranchFidelity``) the comparison with the paper,
+    (``audits`` maps study id to ``inputs.QueryAudit``) the comparison with the paper,
     the per-kind table, the mismatches and every query; ``table(frame, name, caption)``
     writes one table. Empty without audits."""
     if not audits:

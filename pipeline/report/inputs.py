@@ -103,42 +103,36 @@ def load_gates(protocol) -> dict[str, GateTable]:
 
 
 @dataclass(frozen=True)
-class PerturbationAudit:
-    """perturbation.parquet of one calibration study and its provenance (the audit block
-    and the calibration tables' hashes)."""
+class QueryAudit:
+    """The table of one query-only selector audit of a calibration study
+    (perturbation.parquet, branch_fidelity.parquet) and its provenance (the audit block,
+    the calibration tables' hashes; for branch fidelity also the count of eligible outcome
+    rows)."""
 
     frame: pd.DataFrame
     provenance: dict
 
 
-def load_perturbation(protocol) -> dict[str, PerturbationAudit]:
-    """perturbation.parquet of every calibration study with an audit, in profile order."""
+def _load_audits(protocol, study_ids: list[str], template: str) -> dict[str, QueryAudit]:
+    """The audit table ``template`` of every listed calibration study, in that order."""
     out = {}
-    for study_id in protocol.perturbation_studies:
-        path = Path(layout.STUDY_PERTURBATION.format(study=study_id))
+    for study_id in study_ids:
+        path = Path(template.format(study=study_id))
         prov = tables.check_same_protocol(path, protocol)
-        out[study_id] = PerturbationAudit(pq.read_table(path).to_pandas(), prov)
+        out[study_id] = QueryAudit(pq.read_table(path).to_pandas(), prov)
     return out
 
 
-@dataclass(frozen=True)
-class BranchFidelity:
-    """branch_fidelity.parquet of one calibration study and its provenance (the audit
-    block, the calibration tables' hashes and the count of eligible outcome rows)."""
-
-    frame: pd.DataFrame
-    provenance: dict
+def load_perturbation(protocol) -> dict[str, QueryAudit]:
+    """perturbation.parquet of every calibration study with an audit, in profile order."""
+    return _load_audits(protocol, protocol.perturbation_studies, layout.STUDY_PERTURBATION)
 
 
-def load_branch_fidelity(protocol) -> dict[str, BranchFidelity]:
+def load_branch_fidelity(protocol) -> dict[str, QueryAudit]:
     """branch_fidelity.parquet of every calibration study with the audit, in profile
     order."""
-    out = {}
-    for study_id in protocol.branch_fidelity_studies:
-        path = Path(layout.STUDY_BRANCH_FIDELITY.format(study=study_id))
-        prov = tables.check_same_protocol(path, protocol)
-        out[study_id] = BranchFidelity(pq.read_table(path).to_pandas(), prov)
-    return out
+    return _load_audits(protocol, protocol.branch_fidelity_studies,
+                        layout.STUDY_BRANCH_FIDELITY)
 
 
 def load_cross_study(protocol) -> dict[str, pd.DataFrame]:

@@ -113,7 +113,7 @@ def _selector_text(provenance: Mapping) -> str:
 
 def section(audits: Mapping, table) -> list:
     """Report blocks of the perturbation-audit section: per calibration study with an
-    audit (``audits`` maps study id to ``inputs.PerturbationAudit``) the comparison with
+    audit (``audits`` maps study id to ``inputs.QueryAudit``) the comparison with
     the paper, the per-error matrix, the per-condition table and the invariance region;
     ``table(frame, name, caption)`` writes one table. Empty without audits."""
     if not audits:

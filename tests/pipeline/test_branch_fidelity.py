@@ -16,7 +16,7 @@ from pipeline.perturbation import QueryDecision
 from pipeline.report import branch_fidelity as report
 from pipeline.report import claims
 from pipeline.report.document import Heading, Table, Text
-from pipeline.report.inputs import BranchFidelity
+from pipeline.report.inputs import QueryAudit
 
 from .conftest import REPO, edit_yaml
 
@@ -260,7 +260,7 @@ def _written():
 def test_report_section_says_why_a_category_is_empty(ci_protocol):
     frame = _audit(ci_protocol, _tables(set()))
     written, table = _written()
-    blocks = report.section({CAL: BranchFidelity(frame, _provenance(0))}, table)
+    blocks = report.section({CAL: QueryAudit(frame, _provenance(0))}, table)
     assert blocks[0] == Heading(2, "Selector branch fidelity")
     assert set(written) == {f"branch_fidelity_{CAL}", f"branch_fidelity_kinds_{CAL}",
                             f"branch_fidelity_queries_{CAL}"}
@@ -282,7 +282,7 @@ def test_report_section_lists_mismatches_and_empty_kinds(ci_protocol):
                    lambda p, a, v: QueryDecision("static", "preset", "ok"))
     frame = frame[frame["kind"] != "boundary"]
     written, table = _written()
-    blocks = report.section({CAL: BranchFidelity(frame, _provenance(0))}, table)
+    blocks = report.section({CAL: QueryAudit(frame, _provenance(0))}, table)
     wrong = written[f"branch_fidelity_mismatches_{CAL}"]
     assert len(wrong) == 3 and set(wrong["observed_branch"]) == {"preset"}
     assert "expected_points" in wrong.columns
@@ -298,7 +298,7 @@ def test_claim_is_descriptive_only_when_the_audit_ran(ci_protocol):
         table = claims.claims_table(ci_protocol, effects, {}, {}, fidelity)
         return table.set_index("claim").loc["branch_fidelity"]
 
-    ran = row({CAL: BranchFidelity(frame, _provenance(0))})
+    ran = row({CAL: QueryAudit(frame, _provenance(0))})
     assert ran["verdict"] == claims.DESCRIPTIVE
     assert ran["ours"] == (f"{CAL}: positive interpolation 0/0, positive at a calibration "
                            "point 0/0, negative 5/5, uncertainty-boundary abstention 0/0 as "

@@ -12,7 +12,7 @@ from pipeline import expand, perturbation, protocol
 from pipeline.errors import ProtocolError
 from pipeline.report import perturbation as report
 from pipeline.report.document import Heading, Table
-from pipeline.report.inputs import PerturbationAudit
+from pipeline.report.inputs import QueryAudit
 from sim.control.latch import decide
 from sim.spec import parse_run_spec
 
@@ -215,7 +215,7 @@ def test_report_section(audited):
     prov = {"perturbation_audit": {"controller": "dart_s", "angle_error_deg": ANGLE_ERRORS,
                                    "speed_error_mps": SPEED_ERRORS},
             "calibration": {"study": CAL, "sha256": {"calmap": "abc"}}}
-    blocks = report.section({CAL: PerturbationAudit(audited, prov)}, table)
+    blocks = report.section({CAL: QueryAudit(audited, prov)}, table)
     assert blocks[0] == Heading(2, "Selector perturbation audit")
     assert set(written) == {f"perturbation_{CAL}", f"perturbation_errors_{CAL}",
                             f"perturbation_conditions_{CAL}", f"perturbation_invariance_{CAL}"}
