@@ -27,10 +27,10 @@ run: $(STAMP)
 	  --config protocol_profile=$(PROTOCOL)
 
 test: $(STAMP)
-	$(BIN)/pytest -m "not slow and not slurm"
+	$(BIN)/pytest -m "not slow and not slurm" -n auto --dist loadfile
 
 test-all: $(STAMP)
-	$(BIN)/pytest -m "not slurm"
+	$(BIN)/pytest -m "not slurm" -n auto --dist loadfile
 
 test-slurm: $(STAMP)
 	tools/test_slurm.sh
