@@ -20,6 +20,11 @@ tolerance is on the scale of the whole null distribution, is unchanged by adding
 removing zero effects and by reordering sessions, and is many orders of magnitude
 above the rounding error of a 40-term sum (≈ 40 · 2.2e-16 relative) and below any
 difference that matters for a session-level effect.
+
+Order: the effects are sorted before enumeration. The p-value is a function of the
+multiset of session effects, but float sums are not associative, so a sum lying at the
+tie tolerance's edge could fall on either side depending on the order the sessions came
+in; enumerating in a canonical order makes the result exactly invariant to it.
 """
 
 from __future__ import annotations
@@ -66,6 +71,7 @@ def sign_flip_count(session_effects, alternative: str = "two-sided",
     ``tie_rtol · Σ|d̄_s|`` counted as equal (so the identity is always counted).
     """
     d, alternative, tie_rtol = _sign_flip_iv(session_effects, alternative, tie_rtol)
+    d = np.sort(d)                      # canonical order (module docstring, "Order")
     total = 1 << d.size
     scale = math.fsum(np.abs(d))
     if scale == 0.0:  # every effect zero: every sign vector ties with T = 0

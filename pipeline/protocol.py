@@ -6,6 +6,7 @@ the study and claim files it selects; the closure is what the profile's hash cov
 (``Protocol.sha256``) and what ``prereg.lock`` freezes.
 """
 
+import functools
 from dataclasses import dataclass, field
 from functools import cached_property
 from pathlib import Path
@@ -33,11 +34,19 @@ def schema_name(rel: str) -> str:
 
 
 def load_schema(name: str) -> dict:
-    """Read one JSON Schema (YAML syntax) from ``SCHEMA_DIR``."""
+    """One JSON Schema (YAML syntax) from ``SCHEMA_DIR``, parsed once per process and
+    file version (path, modification time): shared between callers, so read-only.
+    Loading a protocol validates about a hundred documents against a dozen schemas."""
     path = SCHEMA_DIR / f"{name}.schema.yaml"
     if not path.is_file():
         raise ProtocolError(str(path), "", "schema file missing")
-    return yaml.safe_load(path.read_text(encoding="utf-8"))
+    return _parsed_schema(path, path.stat().st_mtime_ns)
+
+
+@functools.cache
+def _parsed_schema(path: Path, mtime_ns: int) -> dict:
+    """The parsed schema at ``path`` as of ``mtime_ns`` (the cache key's second part)."""
+    return yaml.load(path.read_text(encoding="utf-8"), Loader=strict_yaml.SAFE_LOADER)
 
 
 def format_path(parts) -> str:

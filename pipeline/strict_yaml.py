@@ -2,6 +2,11 @@
 
 PyYAML keeps the last of two equal keys without a word (YAML 1.2 §3.2.1.1 requires keys to
 be unique), so ``{id: a, id: b}`` in a protocol file would silently preregister ``b``.
+
+The parser is libyaml's (``CSafeLoader``) where PyYAML was built with it, else PyYAML's
+pure-Python one: the same documents, about ten times faster. Every pipeline process
+parses the whole protocol closure (about 90 files), so the pure-Python parser cost
+seconds of CPU per job (docs/pipeline.md §5).
 """
 
 import yaml
@@ -15,7 +20,10 @@ class DuplicateKeyError(yaml.YAMLError):
         self.key, self.line = key, line
 
 
-class _UniqueKeyLoader(yaml.SafeLoader):
+SAFE_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
+
+class _UniqueKeyLoader(SAFE_LOADER):
     def construct_mapping(self, node, deep=False):
         seen = set()
         for key_node, _ in node.value:

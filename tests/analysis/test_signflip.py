@@ -152,6 +152,15 @@ def test_p_in_unit_interval(d, alternative):
     assert 2.0 ** -len(d) <= p <= 1.0
 
 
+def test_order_invariant_at_the_tie_edge():
+    """A signed sum exactly one tie tolerance from T (flipping the 1e-9 effect moves the sum
+    by 2e-9 = 1e-9 · Σ|d|) fell on either side of the edge depending on session order
+    before the effects were sorted (found by the property test below)."""
+    d = [2 / 3, 1 / 3, 1 / 3, 1 / 3, 1e-9, -1 / 3]
+    reordered = [1 / 3, 1 / 3, 2 / 3, 1 / 3, 1e-9, -1 / 3]
+    assert sign_flip_test(reordered) == sign_flip_test(d)
+
+
 @settings(max_examples=150, deadline=None)
 @given(effects, st.randoms(use_true_random=False))
 def test_invariant_to_session_order(d, rnd):
