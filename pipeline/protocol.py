@@ -6,9 +6,8 @@ the study and claim files it selects; the closure is what the profile's hash cov
 (``Protocol.sha256``) and what ``prereg.lock`` freezes.
 """
 
-import functools
 from dataclasses import dataclass, field
-from functools import cached_property
+from functools import cache, cached_property
 from pathlib import Path
 from typing import Any
 
@@ -43,7 +42,7 @@ def load_schema(name: str) -> dict:
     return _parsed_schema(path, path.stat().st_mtime_ns)
 
 
-@functools.cache
+@cache
 def _parsed_schema(path: Path, mtime_ns: int) -> dict:
     """The parsed schema at ``path`` as of ``mtime_ns`` (the cache key's second part)."""
     return yaml.load(path.read_text(encoding="utf-8"), Loader=strict_yaml.SAFE_LOADER)

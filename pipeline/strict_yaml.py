@@ -4,9 +4,9 @@ PyYAML keeps the last of two equal keys without a word (YAML 1.2 §3.2.1.1 requi
 be unique), so ``{id: a, id: b}`` in a protocol file would silently preregister ``b``.
 
 The parser is libyaml's (``CSafeLoader``) where PyYAML was built with it, else PyYAML's
-pure-Python one: the same documents, about ten times faster. Every pipeline process
-parses the whole protocol closure (about 90 files), so the pure-Python parser cost
-seconds of CPU per job (docs/pipeline.md §5).
+pure-Python one: the same documents, parsed much faster. Every pipeline process parses
+the whole protocol closure (about 90 files); with the pure-Python parser that cost
+seconds of CPU per job (docs/pipeline.md §5, "Per-job cost").
 """
 
 import yaml
