@@ -6,7 +6,7 @@ docs/statistics.md §9.
 
 Data: per term t, paired differences d_{t,sr} (arm A − arm B of that term) in sessions s;
 the sessions of different terms are different sessions, drawn independently (seeds per
-study, condition and session, pipeline/seeds.py; study seeds distinct within a profile),
+study, condition and session, pipeline/sessions/seeds.py; study seeds distinct within a profile),
 so no session is shared by two terms.
 
 - **Estimand.** L = Σ_t w_t μ_t with Σ_t w_t = 0, μ_t the expected session effect of

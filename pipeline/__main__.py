@@ -37,22 +37,14 @@ from pathlib import Path
 
 import pyarrow.parquet as pq
 
-from pipeline import (
-    boundary,
-    branch_fidelity,
-    calibration,
-    design,
-    embedding,
-    expand,
-    freeze,
-    gatetable,
-    perturbation,
-    protocol,
-    provenance,
-    stage2,
-    tables,
-)
-from pipeline.errors import ProtocolError
+import provenance
+from pipeline import boundary, calibration, protocol, tables
+from pipeline.audits import branch_fidelity, perturbation
+from pipeline.boundary import stage2
+from pipeline.calibration import gatetable
+from pipeline.protocol import design, freeze
+from pipeline.protocol.errors import ProtocolError
+from pipeline.sessions import embedding, expand
 
 
 def _frozen(args) -> protocol.Protocol:

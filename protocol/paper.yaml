@@ -1,6 +1,6 @@
 # Headline claims of the paper (/work/shared/paper/dart-s.tex, Sec. V, Table I, Figs. 3-6)
 # and how this protocol tests them, schema workflow/schemas/paper.schema.yaml. The report
-# (pipeline/report/claims.py) gives each claim a verdict from the effects rows:
+# (pipeline/report/sections/claims.py) gives each claim a verdict from the effects rows:
 #   contrasts listed and present in the profile, one of them confirmatory:
 #       "reproduced" if every present confirmatory contrast has claim_passes (and, with
 #       expected_sign, an effect of that sign), else "not reproduced";

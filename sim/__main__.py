@@ -14,7 +14,8 @@ import sys
 
 import pandas as pd
 
-from sim.records import provenance, run_record, write_parquet
+from provenance import write_table
+from sim.records import run_record, session_provenance
 from sim.session import Session
 
 
@@ -46,11 +47,11 @@ def main(argv: list[str] | None = None) -> int:
             run = session.run(raw)
             records.append(run_record(run, spec))
             traces.append(run.trace.assign(run_id=run.run_id))
-    prov = provenance(session_spec)
+    prov = session_provenance(session_spec)
     trace = pd.concat(traces, ignore_index=True)
     trace = trace[["run_id", *[c for c in trace.columns if c != "run_id"]]]
-    write_parquet(trace, args.trace, prov)
-    write_parquet(pd.DataFrame(records), args.runs, prov)
+    write_table(trace, args.trace, prov)
+    write_table(pd.DataFrame(records), args.runs, prov)
     return 0
 
 

@@ -1,33 +1,26 @@
-"""Run records and Parquet outputs of a session (docs/interfaces.md §3; SPEC §10).
+"""Run records of a session (docs/interfaces.md §3).
 
 ``RUNS.parquet`` has one row per run (run_id, meta fields, ``nuisance_*``, target speed,
 controller names, every event); ``TRACE.parquet`` concatenates the traces behind a
-``run_id`` column.  Both carry the session's provenance, extended with the pybullet and
-numpy versions and the session seed, as JSON under the Arrow schema metadata key
-``dart_s.provenance``.  Files are written to a temporary name and renamed.
+``run_id`` column.  Both carry the session's provenance (``session_provenance``: the
+spec's, extended with the pybullet and numpy versions and the session seed), written by
+``provenance.write_table``.
 ``decision_row`` / ``decision_table`` extract the DART-S decisions (one row per selector
 request) from run records.
 """
 
 from __future__ import annotations
 
-import json
-import os
-import tempfile
 from collections.abc import Mapping
 from importlib.metadata import version
-from pathlib import Path
 
 import numpy as np
 import pandas as pd
-import pyarrow as pa
-import pyarrow.parquet as pq
 
 from sim.control.latch import GROUND_ACTIONS
 from sim.run import Run
 from sim.spec import RunSpec
 
-PROVENANCE_KEY = b"dart_s.provenance"
 SELECTOR_PREFIX = GROUND_ACTIONS["selector"].record_prefix
 
 
@@ -62,31 +55,10 @@ def decision_table(runs: pd.DataFrame) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
-def provenance(session: Mapping) -> dict:
+def session_provenance(session: Mapping) -> dict:
+    """The provenance of a session's tables: the spec's, plus engine versions and seed."""
     prov = dict(session.get("provenance") or {})
     prov.update(pybullet_version=version("pybullet"), numpy_version=np.__version__,
                 session_seed=(session.get("session") or {}).get("seed"))
     return prov
 
-
-def write_parquet(frame: pd.DataFrame, path: str | Path, prov: Mapping) -> None:
-    """Atomic Parquet write with the provenance in the schema metadata."""
-    table = pa.Table.from_pandas(frame, preserve_index=False)
-    meta = dict(table.schema.metadata or {})
-    meta[PROVENANCE_KEY] = json.dumps(prov, sort_keys=True).encode()
-    table = table.replace_schema_metadata(meta)
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    os.close(fd)
-    try:
-        pq.write_table(table, tmp)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
-
-
-def read_provenance(path: str | Path) -> dict:
-    meta = pq.read_schema(path).metadata or {}
-    return json.loads(meta[PROVENANCE_KEY])

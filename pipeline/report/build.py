@@ -14,18 +14,23 @@ from pathlib import Path
 
 import pandas as pd
 
-from pipeline import boundary, design, freeze, gatetable, layout, provenance
-from pipeline import located as located_mod
-from pipeline.report import ablation as ablation_mod
-from pipeline.report import ballistic as ballistic_mod
-from pipeline.report import branch_fidelity as branch_fidelity_mod
-from pipeline.report import claims, contrasts, figures, html, inputs, integrity, latex, markdown
-from pipeline.report import decisions as decisions_mod
-from pipeline.report import execution as execution_mod
-from pipeline.report import perturbation as perturbation_mod
-from pipeline.report import static as static_mod
-from pipeline.report.document import Block, Figure, Heading, Table, Text
-from pipeline.report.replays import replay_blocks
+import provenance
+from pipeline import boundary, layout
+from pipeline.calibration import gatetable
+from pipeline.protocol import design, freeze
+from pipeline.protocol import located as located_mod
+from pipeline.report import inputs
+from pipeline.report.render import figures, html, latex, markdown
+from pipeline.report.render.document import Block, Figure, Heading, Table, Text
+from pipeline.report.sections import ablation as ablation_mod
+from pipeline.report.sections import ballistic as ballistic_mod
+from pipeline.report.sections import branch_fidelity as branch_fidelity_mod
+from pipeline.report.sections import claims, contrasts, integrity
+from pipeline.report.sections import decisions as decisions_mod
+from pipeline.report.sections import execution as execution_mod
+from pipeline.report.sections import perturbation as perturbation_mod
+from pipeline.report.sections import static as static_mod
+from pipeline.report.sections.replays import replay_blocks
 
 
 def _relative(path: str) -> Path:

@@ -3,7 +3,7 @@ decisions, gate, perturbation-audit and branch-fidelity tables, traces, and the
 condition table.
 
 Every Parquet file is refused unless it carries the frozen protocol hash
-(``pipeline.tables.check_same_protocol``).
+(``pipeline.tables.runs.check_same_protocol``).
 """
 
 from dataclasses import dataclass
@@ -12,7 +12,9 @@ from pathlib import Path
 import pandas as pd
 import pyarrow.parquet as pq
 
-from pipeline import calibration, embedding, gatetable, layout, tables
+from pipeline import calibration, layout, tables
+from pipeline.calibration import gatetable
+from pipeline.sessions import embedding
 
 
 @dataclass(frozen=True)

@@ -2,7 +2,7 @@
 # Natural jump and static nose-up preset at 35 deg / 13 and 40 deg / 13 m/s; 2 x 2, standard
 # nuisance. No contrasts: the report's "Physics-option ablation" section prints the median
 # natural takeoff state, mean wheel spin and first-contact pitch per option set and condition,
-# and the difference to ablation_all_on (pipeline/report/ablation.py).
+# and the difference to ablation_all_on (pipeline/report/sections/ablation.py).
 study: ablation_no_aero
 description: >
   Physics ablation (no_aero): natural and static nose-up preset at 35 and 40 deg / 13 m/s; 2 sessions x 2 pairs.

@@ -20,7 +20,7 @@ calibration:
                     tabletop_35: tabletop, tabletop_40: tabletop, tabletop_45: tabletop,
                     washboard_35: tabletop}
   outcome_rule: {min_success_difference: 2, min_preset_rate: 0.8}
-  # Selector perturbation audit (paper Sec. V after Table I; pipeline/perturbation.py):
+  # Selector perturbation audit (paper Sec. V after Table I; pipeline/audits/perturbation.py):
   # the dart_s decision at every point above with angle- and speed-estimate errors over
   # this grid, against the error-free decision. The grid is ours: the paper reports 3465
   # queries at 21 conditions (165 per condition) without the grid; 165 = 11 x 15 is
@@ -32,7 +32,7 @@ calibration:
     angle_error_deg: [-2.5, -2.0, -1.5, -1.0, -0.5, 0.0, 0.5, 1.0, 1.5, 2.0, 2.5]
     speed_error_mps: [-0.35, -0.3, -0.25, -0.2, -0.15, -0.1, -0.05, 0.0, 0.05, 0.1, 0.15,
                       0.2, 0.25, 0.3, 0.35]
-  # Selector branch-fidelity audit (pipeline/branch_fidelity.py): the dart_s decision at
+  # Selector branch-fidelity audit (pipeline/audits/branch_fidelity.py): the dart_s decision at
   # the suite's queries (15 speed midpoints, the 21 points, 4 boundary queries half the
   # bound inside the support-box edges) against the branch the tables specify; our rules
   # (the paper gives 48 positive, 24 negative and 24 boundary branches, not their placement).

@@ -22,7 +22,7 @@ calibration:
   # eligible iff k_preset - k_dart >= 2 and k_preset / n_preset >= 0.8 (n = 6 pairs per
   # point); our placeholders: the paper states no threshold
   outcome_rule: {min_success_difference: 2, min_preset_rate: 0.8}
-  # Selector perturbation audit (paper Sec. V after Table I; pipeline/perturbation.py):
+  # Selector perturbation audit (paper Sec. V after Table I; pipeline/audits/perturbation.py):
   # the dart_s decision at every point above with angle- and speed-estimate errors over
   # this grid, against the error-free decision. The grid is ours and the same as
   # calibration_full's (the paper gives 165 queries per condition, not the grid):
@@ -33,8 +33,8 @@ calibration:
     angle_error_deg: [-2.5, -2.0, -1.5, -1.0, -0.5, 0.0, 0.5, 1.0, 1.5, 2.0, 2.5]
     speed_error_mps: [-0.35, -0.3, -0.25, -0.2, -0.15, -0.1, -0.05, 0.0, 0.05, 0.1, 0.15,
                       0.2, 0.25, 0.3, 0.35]
-  # Selector branch-fidelity audit (paper Sec. V after Table I; pipeline/branch_fidelity.py,
-  # pipeline/branch_spec.py): the dart_s decision at the suite's queries (speed midpoints
+  # Selector branch-fidelity audit (paper Sec. V after Table I; pipeline/audits/branch_fidelity.py,
+  # pipeline/audits/branch_spec.py): the dart_s decision at the suite's queries (speed midpoints
   # 35/12.75 and 35/13.25, the five points, and the four boundary queries 35/12.6, 35/13.4,
   # 30.25/13 and 39.75/13, whose error box crosses the support-box edge by half the bound)
   # against the branch the tables specify. The suite rules and the inset are ours (the

@@ -5,14 +5,14 @@ import math
 import pandas as pd
 import pytest
 
-from pipeline.boundary import (
+from pipeline.boundary.selection import (
     SelectionRule,
     largest_success_gap,
     most_negative_effect,
     scan_summary,
     success_counts,
 )
-from pipeline.errors import ProtocolError
+from pipeline.protocol.errors import ProtocolError
 
 GAP = SelectionRule("largest_success_gap", {"max_baseline_rate": 0.25,
                                             "min_treatment_rate": 0.75})

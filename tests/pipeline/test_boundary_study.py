@@ -5,7 +5,7 @@ from types import SimpleNamespace
 import pytest
 
 from pipeline import boundary, protocol
-from pipeline.errors import ProtocolError
+from pipeline.protocol.errors import ProtocolError
 
 from .conftest import REPO, edit_yaml
 
@@ -96,7 +96,7 @@ def test_design_points_are_designed_angle_and_entry_speed():
 def _scan(chosen):
     import pandas as pd
 
-    from pipeline.boundary import largest_success_gap, scan_summary
+    from pipeline.boundary.selection import largest_success_gap, scan_summary
 
     runs = pd.DataFrame(
         [{"condition": c, "arm": arm, "ok": ok}
@@ -117,9 +117,9 @@ def _scan(chosen):
 
 @pytest.mark.parametrize("chosen", [True, False], ids=["found", "none"])
 def test_report_section_and_heat_map(tmp_path, chosen):
-    from pipeline.report import figures
     from pipeline.report.build import boundary_blocks
-    from pipeline.report.document import Table, Text
+    from pipeline.report.render import figures
+    from pipeline.report.render.document import Table, Text
 
     scans = {"scan": _scan(chosen)}
     no_stage2 = SimpleNamespace(located={})

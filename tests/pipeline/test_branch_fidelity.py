@@ -1,4 +1,5 @@
-"""Selector branch-fidelity audit (pipeline/branch_fidelity.py, pipeline/branch_spec.py):
+"""Selector branch-fidelity audit (pipeline/audits/branch_fidelity.py,
+pipeline/audits/branch_spec.py):
 the suite on the ci calibration points, the specified branch on synthetic calibration
 tables (positive, negative, boundary abstention, undecided, baseline and roughness), the
 selector's branch against it, a wrong selector answer reported as a mismatch, the audit
@@ -10,13 +11,14 @@ from dataclasses import replace
 import pandas as pd
 import pytest
 
-from pipeline import branch_fidelity, branch_spec, perturbation, protocol
-from pipeline.errors import ProtocolError
-from pipeline.perturbation import QueryDecision
-from pipeline.report import branch_fidelity as report
-from pipeline.report import claims
-from pipeline.report.document import Heading, Table, Text
+from pipeline import protocol
+from pipeline.audits import branch_fidelity, branch_spec, perturbation
+from pipeline.audits.perturbation import QueryDecision
+from pipeline.protocol.errors import ProtocolError
 from pipeline.report.inputs import QueryAudit
+from pipeline.report.render.document import Heading, Table, Text
+from pipeline.report.sections import branch_fidelity as report
+from pipeline.report.sections import claims
 
 from .conftest import REPO, edit_yaml
 

@@ -6,8 +6,10 @@ import pandas as pd
 import pytest
 import yaml
 
-from pipeline import calibration, embedding, expand, layout, protocol, provenance, seeds
-from pipeline.errors import ProtocolError
+import provenance
+from pipeline import calibration, layout, protocol
+from pipeline.protocol.errors import ProtocolError
+from pipeline.sessions import embedding, expand, seeds
 from sim.control.selector import VARIANTS
 
 from .conftest import REPO, edit_yaml

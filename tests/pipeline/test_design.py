@@ -5,8 +5,9 @@ import itertools
 import numpy as np
 import pytest
 
-from pipeline import design, protocol
-from pipeline.errors import ProtocolError
+from pipeline import protocol
+from pipeline.protocol import design
+from pipeline.protocol.errors import ProtocolError
 
 from .conftest import edit_yaml
 

@@ -4,9 +4,10 @@ import json
 
 import pytest
 
-from pipeline import freeze, protocol
-from pipeline.canonical import canonical_json, sha256_of
-from pipeline.errors import ProtocolError
+from pipeline import protocol
+from pipeline.protocol import freeze
+from pipeline.protocol.canonical import canonical_json, sha256_of
+from pipeline.protocol.errors import ProtocolError
 
 from .conftest import REPO, edit_yaml
 

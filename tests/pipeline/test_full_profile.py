@@ -1,8 +1,9 @@
 """The `full` profile (issue 6 item 1): it loads, validates, is frozen and passes the
 design check, without running anything."""
 
-from pipeline import design, freeze, protocol
-from pipeline.report import claims
+from pipeline import protocol
+from pipeline.protocol import design, freeze
+from pipeline.report.sections import claims
 
 from .conftest import REPO
 

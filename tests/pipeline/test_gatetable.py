@@ -1,4 +1,4 @@
-"""The DART speed gate's table (pipeline/gatetable.py): building gate.parquet from
+"""The DART speed gate's table (pipeline/calibration/gatetable.py): building gate.parquet from
 calibration runs, embedding it in a gated arm's spec, and the protocol refusals."""
 
 import math
@@ -6,8 +6,10 @@ import math
 import pandas as pd
 import pytest
 
-from pipeline import calibration, embedding, expand, gatetable, protocol
-from pipeline.errors import ProtocolError
+from pipeline import calibration, protocol
+from pipeline.calibration import gatetable
+from pipeline.protocol.errors import ProtocolError
+from pipeline.sessions import embedding, expand
 
 from .conftest import REPO, edit_yaml
 

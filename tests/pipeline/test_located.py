@@ -7,8 +7,11 @@ import math
 import pandas as pd
 import pytest
 
-from pipeline import expand, located, protocol, stage2, tables
-from pipeline.errors import ProtocolError
+from pipeline import protocol, tables
+from pipeline.boundary import stage2
+from pipeline.protocol import located
+from pipeline.protocol.errors import ProtocolError
+from pipeline.sessions import expand
 
 from .conftest import edit_yaml
 
@@ -230,7 +233,7 @@ def _claim_rows(*rows):
     (False, [("l", False, "not run: located from 's': no boundary")], "not reproduced"),
 ], ids=["both", "paper", "located", "neither", "paper-located-not-run", "none-not-run"])
 def test_located_claims_are_judged_per_condition(paper, located_rows, expected):
-    from pipeline.report import claims
+    from pipeline.report.sections import claims
 
     verdict = claims.located_verdict(_claim_rows(("p", paper, "")), _claim_rows(*located_rows),
                                      expected_sign=1)

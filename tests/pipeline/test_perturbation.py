@@ -1,4 +1,4 @@
-"""Selector perturbation audit (pipeline/perturbation.py): flips, harmful flips and the
+"""Selector perturbation audit (pipeline/audits/perturbation.py): flips, harmful flips and the
 invariance region on small synthetic calibration tables; the audit block's validation
 messages; the audited selector is the one a selector arm embeds; the report section."""
 
@@ -8,11 +8,13 @@ from dataclasses import replace
 import pandas as pd
 import pytest
 
-from pipeline import expand, perturbation, protocol
-from pipeline.errors import ProtocolError
-from pipeline.report import perturbation as report
-from pipeline.report.document import Heading, Table
+from pipeline import protocol
+from pipeline.audits import perturbation
+from pipeline.protocol.errors import ProtocolError
 from pipeline.report.inputs import QueryAudit
+from pipeline.report.render.document import Heading, Table
+from pipeline.report.sections import perturbation as report
+from pipeline.sessions import expand
 from sim.control.latch import decide
 from sim.spec import parse_run_spec
 

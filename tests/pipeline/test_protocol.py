@@ -6,7 +6,7 @@ import sys
 import pytest
 
 from pipeline import protocol
-from pipeline.errors import ProtocolError
+from pipeline.protocol.errors import ProtocolError
 
 from .conftest import REPO, edit_yaml
 

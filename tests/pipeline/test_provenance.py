@@ -3,7 +3,7 @@
 import pandas as pd
 import pyarrow.parquet as pq
 
-from pipeline import provenance
+import provenance
 
 
 def test_provenance_round_trip_and_no_temp_file(tmp_path):

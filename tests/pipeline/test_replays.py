@@ -3,7 +3,7 @@
 import pytest
 
 from pipeline import protocol, replays
-from pipeline.errors import ProtocolError
+from pipeline.protocol.errors import ProtocolError
 
 from .conftest import REPO, edit_yaml
 

@@ -1,4 +1,4 @@
-"""The ballistic-estimate report section (pipeline/report/ballistic.py) against
+"""The ballistic-estimate report section (pipeline/report/sections/ballistic.py) against
 hand-computed values."""
 
 import math
@@ -7,9 +7,9 @@ from types import SimpleNamespace
 import pandas as pd
 import pytest
 
-from pipeline.report import ballistic
-from pipeline.report.document import Heading, Table
 from pipeline.report.inputs import StudyData
+from pipeline.report.render.document import Heading, Table
+from pipeline.report.sections import ballistic
 
 # (session, pair): preset-minus-natural takeoff pitch (deg), pitch rate (deg/s), natural
 # flight time (s), first-contact pitch (deg); None = no first contact of the preset run

@@ -1,4 +1,4 @@
-"""The selector-decisions summaries of the report (pipeline/report/decisions.py) against
+"""The selector-decisions summaries of the report (pipeline/report/sections/decisions.py) against
 hand-computed values on small synthetic decisions tables."""
 
 import math
@@ -6,9 +6,9 @@ import math
 import pandas as pd
 import pytest
 
-from pipeline.report import decisions
-from pipeline.report.document import Heading, Table, Text
 from pipeline.report.inputs import SelectorDecisions
+from pipeline.report.render.document import Heading, Table, Text
+from pipeline.report.sections import decisions
 
 NAN = math.nan
 

@@ -1,4 +1,4 @@
-"""The report's selector-execution summary (pipeline/report/execution.py) on synthetic run
+"""The report's selector-execution summary (pipeline/report/sections/execution.py) on synthetic run
 tables, and the verdict of the summary claim ``selector_execution``."""
 
 import math
@@ -6,7 +6,7 @@ import math
 import pandas as pd
 
 from pipeline import protocol
-from pipeline.report import claims, execution
+from pipeline.report.sections import claims, execution
 
 from .conftest import REPO
 

@@ -7,8 +7,9 @@ import pytest
 
 from analysis.contrasts import contrast_table, cross_study_table
 from pipeline import protocol
-from pipeline.errors import ProtocolError
-from pipeline.report import claims, contrasts, figure_data, latex, markdown, static
+from pipeline.protocol.errors import ProtocolError
+from pipeline.report.render import figure_data, latex, markdown
+from pipeline.report.sections import claims, contrasts, static
 
 from .conftest import REPO, edit_yaml
 
@@ -281,7 +282,7 @@ def test_relative_endpoint_of_no_listed_two_arm_contrast_is_refused(protocol_dir
 def test_ablation_summary_medians_and_differences_to_all_on():
     """Medians of the natural arm per (option set, condition), the paired preset shift, and
     each minus the all-on row of the same condition (hand-computed)."""
-    from pipeline.report import ablation
+    from pipeline.report.sections import ablation
 
     def table(pitch_deg, contact_deg, preset_contact_deg):
         rows = []
@@ -315,7 +316,7 @@ def test_ablation_summary_medians_and_differences_to_all_on():
 
 
 def test_ablation_options_off_reads_the_vehicle_overrides():
-    from pipeline.report import ablation
+    from pipeline.report.sections import ablation
 
     assert ablation.options_off({}) == "none"
     spec = {"vehicle_overrides": {"physics": {"tyre": {"enabled": False},

@@ -7,7 +7,8 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from pipeline import expand, protocol, seeds
+from pipeline import protocol
+from pipeline.sessions import expand, seeds
 
 from .conftest import REPO, edit_yaml
 

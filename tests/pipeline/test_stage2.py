@@ -5,9 +5,9 @@ import json
 import pandas as pd
 import pytest
 
-from pipeline.boundary import SelectionRule, largest_success_gap
-from pipeline.errors import ProtocolError
-from pipeline.stage2 import lock_path, lock_selection, records_sha256
+from pipeline.boundary.selection import SelectionRule, largest_success_gap
+from pipeline.boundary.stage2 import lock_path, lock_selection, records_sha256
+from pipeline.protocol.errors import ProtocolError
 
 RULE = SelectionRule("largest_success_gap", {"max_baseline_rate": 0.25,
                                              "min_treatment_rate": 0.75})

@@ -6,9 +6,11 @@ import pandas as pd
 import pyarrow.parquet as pq
 import pytest
 
+import provenance
 from analysis.endpoints import ENDPOINT_COLUMNS, empty_trace_endpoints
-from pipeline import freeze, protocol, provenance, tables
-from pipeline.errors import ProtocolError
+from pipeline import protocol, tables
+from pipeline.protocol import freeze
+from pipeline.protocol.errors import ProtocolError
 
 from .conftest import REPO, edit_yaml
 
@@ -101,7 +103,7 @@ def _four_arm_runs() -> pd.DataFrame:
 def test_weights_contrast_round_trip_through_the_effects_cli(protocol_dir, tmp_path):
     """A weights contrast in a claims file (temp copy, frozen there) gives the effects row
     of a hand computation through ``python -m pipeline effects`` and the report rows."""
-    from pipeline.report import claims, contrasts
+    from pipeline.report.sections import claims, contrasts
 
     def four_arms(study):
         study.update(sessions=4, pairs_per_session=2)
@@ -157,7 +159,7 @@ def test_condition_weighted_contrast_round_trip_through_the_effects_cli(protocol
     """A condition-weighted contrast in a claims file (temp copy, frozen there) gives the
     effects row of a hand computation through ``python -m pipeline effects``, Parquet and
     the report rows."""
-    from pipeline.report import claims, contrasts
+    from pipeline.report.sections import claims, contrasts
 
     def two_speeds(study):
         study.update(sessions=4, pairs_per_session=2)
@@ -224,7 +226,7 @@ def test_cross_study_contrast_round_trip_through_the_cross_effects_cli(protocol_
     """ci_cross_study's contrast (ci_ladder minus ci_jump, preset - natural takeoff pitch)
     from two run tables through ``python -m pipeline cross-effects``, Parquet, provenance
     and the report rows, against a hand computation."""
-    from pipeline.report import claims, contrasts
+    from pipeline.report.sections import claims, contrasts
 
     code, out = _cross_effects(protocol_dir, tmp_path, {"ci_jump": _cross_runs(JUMP_V8),
                                                         "ci_ladder": _cross_runs(LADDER_V8)})

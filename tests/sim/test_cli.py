@@ -7,7 +7,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from sim.records import read_provenance
+from provenance import read_provenance
 from tests.sim.conftest import jump_spec
 
 ROOT = Path(__file__).resolve().parents[2]

@@ -17,6 +17,7 @@ import pandas as pd
 import pytest
 
 import sim
+from provenance import write_table
 from sim.control import presets
 from sim.control.latch import (
     GROUND_ACTIONS,
@@ -31,7 +32,7 @@ from sim.control.latch import (
 from sim.control.outcome import OutcomeRule
 from sim.control.presets import GroundAction
 from sim.control.selector import audit_columns
-from sim.records import decision_row, decision_table, run_record, write_parquet
+from sim.records import decision_row, decision_table, run_record
 from sim.spec import parse_run_spec
 from sim.vehicle import load_vehicle
 from tests.sim.conftest import jump_spec
@@ -216,7 +217,7 @@ def test_selector_runs_are_deterministic(runs):
 
 def test_decision_rows_from_run_records(runs, tmp_path):
     records = [run_record(r, parse_run_spec(r.spec)) for r in runs.values()]
-    write_parquet(pd.DataFrame(records), tmp_path / "runs.parquet", {})
+    write_table(pd.DataFrame(records), tmp_path / "runs.parquet", {})
     table = decision_table(pd.read_parquet(tmp_path / "runs.parquet"))
     assert len(table) == len(runs) - 2          # one row per selector request
     assert table.columns[0] == "run_id" and "action" in table and "realized_theta0_rad" in table

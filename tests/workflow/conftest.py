@@ -10,7 +10,7 @@ import pyarrow.parquet as pq
 import pytest
 
 REPO = Path(__file__).resolve().parents[2]
-COPIED = ("Snakefile", "workflow", "pipeline", "protocol", "sim", "analysis")
+COPIED = ("Snakefile", "workflow", "pipeline", "protocol", "sim", "analysis", "provenance")
 SNAKEMAKE = [sys.executable, "-m", "snakemake"]
 CI = ["--workflow-profile", "workflow/profiles/default", "--cores", "2",
       "--config", "protocol_profile=ci"]

@@ -8,9 +8,10 @@ from pathlib import Path
 import pyarrow.parquet as pq
 import yaml
 
-from pipeline import calibration, layout, protocol, provenance, replays
-from pipeline.report import claims
-from pipeline.report.figures import FIGURES
+import provenance
+from pipeline import calibration, layout, protocol, replays
+from pipeline.report.render.figures import FIGURES
+from pipeline.report.sections import claims
 
 from .conftest import snakemake
 

@@ -13,9 +13,13 @@ import numpy as np
 import pyarrow.parquet as pq
 import pytest
 
-from pipeline import boundary, calibration, gatetable, layout, located, protocol, stage2
+from pipeline import boundary, calibration, layout, protocol
 from pipeline import replays as replays_mod
-from pipeline.provenance import read_provenance, write_table
+from pipeline.boundary import stage2
+from pipeline.calibration import gatetable
+from pipeline.protocol import located
+from provenance import read_provenance, write_table
+from provenance.digest import result_fingerprints
 from sim.control.latch import selector_columns
 from sim.control.selector import audit_columns
 
@@ -49,6 +53,20 @@ def _sessions(workdir):
 def _session_files(study, condition, session):
     keys = {"study": study, "condition": condition, "session": session}
     return [layout.SESSION_RUNS.format(**keys), layout.SESSION_TRACE.format(**keys)]
+
+
+REFERENCE_RECORDS = Path(__file__).parent / "reference" / "ci_records.json"
+
+
+def test_ci_records_equal_the_reference(ci_run):
+    """Every record of the ci run (Parquet data and session specs, not their provenance)
+    equals the reference made by reference/make_ci_records.py: code changes that are not
+    meant to move a record leave every one bit-identical."""
+    reference = json.loads(REFERENCE_RECORDS.read_text(encoding="utf-8"))
+    ours = result_fingerprints(ci_run / "results")
+    assert sorted(ours) == sorted(reference)
+    changed = sorted(k for k in reference if ours[k] != reference[k])
+    assert not changed, f"records differ from the reference: {changed}"
 
 
 def test_outputs_exist_and_carry_the_frozen_hash(ci_run):

@@ -1,8 +1,8 @@
 """Selector audits of a calibration study's tables, selector queries without simulation
 (docs/pipeline.md section 6): perturbation.parquet of each calibration study with a
 ``calibration.perturbation_audit`` block, one row per query (calibration point x angle
-error x speed error; pipeline/perturbation.py), and branch_fidelity.parquet of each with
-a ``calibration.branch_fidelity`` block (pipeline/branch_fidelity.py)."""
+error x speed error; pipeline/audits/perturbation.py), and branch_fidelity.parquet of each with
+a ``calibration.branch_fidelity`` block (pipeline/audits/branch_fidelity.py)."""
 
 
 rule perturbation_audit:

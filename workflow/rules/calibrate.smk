@@ -1,6 +1,6 @@
 """Calibration: calmap.parquet, outcome.parquet and baseline.parquet of each calibration
 study, built together from its run table (docs/selector.md section 7), and gate.parquet
-(the DART speed gate's table, pipeline/gatetable.py) of each with a gate_rule. The session
+(the DART speed gate's table, pipeline/calibration/gatetable.py) of each with a gate_rule. The session
 specs of the studies it calibrates depend on the tables they embed (sessions.smk,
 ``calibration_inputs``)."""
 

@@ -8,8 +8,15 @@ from pathlib import Path
 
 from snakemake.exceptions import WorkflowError
 
-from pipeline import (calibration, embedding, gatetable, layout, located, provenance,
-                      replays)
+import provenance
+
+from pipeline import calibration, layout, replays
+
+from pipeline.sessions import embedding
+
+from pipeline.calibration import gatetable
+
+from pipeline.protocol import located
 
 # Jobs run with the Python of the environment running Snakemake (the venv of `make run`),
 # named by its prefix so that `snakemake`, `python -m snakemake` and `.venv/bin/python3`
@@ -27,10 +34,11 @@ def code_files(*patterns):
     return sorted({str(p) for pattern in patterns for p in Path(".").glob(pattern)})
 
 
-SIM_CODE = code_files("sim/**/*.py")
+PROVENANCE_CODE = code_files("provenance/**/*.py")
+SIM_CODE = code_files("sim/**/*.py") + PROVENANCE_CODE
 ANALYSIS_CODE = code_files("analysis/**/*.py")
-PIPELINE_CODE = code_files("pipeline/*.py")
-REPORT_CODE = code_files("pipeline/report/*.py")
+REPORT_CODE = code_files("pipeline/report/**/*.py")
+PIPELINE_CODE = sorted(set(code_files("pipeline/**/*.py")) - set(REPORT_CODE)) + PROVENANCE_CODE
 
 
 def log_file(stage, name):
@@ -159,8 +167,8 @@ def report_table_labels(wildcards):
 
 def report_figure_labels(wildcards):
     """Report labels of one figure: its name and the paper figure it reproduces
-    (pipeline/report/figures.py)."""
-    from pipeline.report.figures import FIGURES  # matplotlib: only --report pays
+    (pipeline/report/render/figures.py)."""
+    from pipeline.report.render.figures import FIGURES# matplotlib: only --report pays
 
     paper = next((s.paper for s in FIGURES if s.name == wildcards.name), "-")
     return {"figure": wildcards.name, "paper": paper}

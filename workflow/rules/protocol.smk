@@ -13,9 +13,9 @@ intermediate file is not regenerated while its downstream outputs look up to dat
 
 from snakemake.exceptions import WorkflowError
 
-from pipeline import design, freeze
+from pipeline.protocol import design, freeze
 from pipeline import protocol as protocol_loader
-from pipeline.errors import ProtocolError
+from pipeline.protocol.errors import ProtocolError
 
 try:
     PROTOCOL = protocol_loader.load(PROFILE)

@@ -1,7 +1,7 @@
 """Replays: side-view frame strips of the runs the profile lists under `replays:`.
 
 Each strip re-simulates the listed arms of one pair from its session spec and is refused
-unless the re-simulated events equal the study's run-table rows (pipeline/replays.py).
+unless the re-simulated events equal the study's run-table rows (pipeline/replays/strips.py).
 In `snakemake --report` each strip is a result of category "Replays", subcategory its
 study, labelled with its condition, session, pair and arms (replay_labels in common.smk;
 caption: workflow/report/replay.rst).

@@ -1,6 +1,6 @@
 """Report: results/report/ (report.md, self-contained report.html, LaTeX tables, figures).
 
-The figures and tables a profile yields depend on its studies (pipeline/report/figures.py
+The figures and tables a profile yields depend on its studies (pipeline/report/render/figures.py
 skips a figure whose study kind is absent), so they are directory outputs. The report()
 wrappers, their categories, subcategories and labels and the captions (workflow/report/
 *.rst, Jinja-templated per file) serve `snakemake --report`; the subcategory and label

@@ -4,7 +4,7 @@ description: >
   Each headline claim of the paper (Sec. V, Table I, Figs. 3-6) with the paper's numbers,
   the contrasts of this protocol that test it (none: not tested by any profile yet) or a
   descriptive summary the report computes. The report gives each claim a verdict
-  (pipeline/report/claims.py). A claim with a summary lists no contrasts.
+  (pipeline/report/sections/claims.py). A claim with a summary lists no contrasts.
 type: object
 additionalProperties: false
 required: [claims]
@@ -43,7 +43,7 @@ properties:
           description: >
             endpoints of the listed two-arm contrasts whose effects the report also gives
             relative to the arm-B (reference) mean, effect / mean_b, where the paper states
-            the change as a percent (pipeline/report/claims.py)
+            the change as a percent (pipeline/report/sections/claims.py)
           type: array
           uniqueItems: true
           minItems: 1
@@ -77,7 +77,7 @@ properties:
               description: >
                 the speed gate's decisions, refusal stops (stop margin) and presets
                 prepared before the fillet per condition and speed-gated arm
-                (pipeline/report/execution.py)
+                (pipeline/report/sections/execution.py)
               properties:
                 kind: {const: selector_execution}
             - type: object
@@ -88,6 +88,6 @@ properties:
                   const: branch_fidelity
                   description: >
                     the selector branch-fidelity audits of the profile's calibration
-                    studies (calibration.branch_fidelity; pipeline/branch_fidelity.py)
+                    studies (calibration.branch_fidelity; pipeline/audits/branch_fidelity.py)
       if: {required: [summary]}
       then: {properties: {contrasts: {maxItems: 0}}}

@@ -106,7 +106,7 @@ properties:
           decision of the named joint selector, with this study's tables, at a query suite
           placed on the calibration points (interpolation midpoints, the points, and
           boundary queries whose error box crosses a support-box edge), against the branch
-          pipeline/branch_spec.py specifies from the tables; selector queries, no
+          pipeline/audits/branch_spec.py specifies from the tables; selector queries, no
           simulation. Output results/<study>/branch_fidelity.parquet.
         properties:
           controller:
@@ -141,7 +141,7 @@ properties:
       selection:
         type: object
         required: [kind]
-        description: the selection rule (pipeline.boundary.SelectionRule.from_protocol)
+        description: the selection rule (pipeline.boundary.selection.SelectionRule.from_protocol)
   calibrated_by:
     $ref: "#/$defs/id"
     description: >

@@ -1,0 +1,86 @@
+"""Calibration tables: calmap.parquet, outcome.parquet and baseline.parquet of a
+calibration study, from its run table (docs/selector.md sections 2, 3, 5 and 7).
+
+A calibration point is (ramp-profile class, designed ramp angle in degrees, commanded entry
+speed in m/s): the class of the condition's terrain profile (the study's
+``calibration.profile_classes``), the resolved terrain's ``angle_deg`` and the condition's
+``entry_speed_mps`` (recorded as ``entry_speed_target_mps``; the pair-level speed offset is
+nuisance, not a coordinate). ``sim.control`` is imported inside the builder, so that the
+protocol checks do not import the simulator.
+"""
+
+from typing import Any
+
+import numpy as np
+import pandas as pd
+
+from pipeline.protocol import platform
+from pipeline.protocol.canonical import sha256_of
+
+TABLES = ("calmap", "outcome", "baseline")
+"""The tables a calibration study yields, in build order."""
+POINT_COLUMNS = ("profile_class", "angle_deg", "speed_mps")
+
+
+def point(protocol, classes: dict[str, str], condition: dict) -> dict[str, Any]:
+    """The calibration point of a condition (class None if its terrain has no class)."""
+    terrain = platform.resolve_terrain(protocol.terrain, condition["terrain"],
+                                       condition.get("terrain_overrides"))
+    return {"profile_class": classes.get(condition["terrain"]),
+            "angle_deg": terrain["angle_deg"], "speed_mps": float(condition["entry_speed_mps"])}
+
+
+def points(protocol, study_id: str) -> dict[str, dict[str, Any]]:
+    """Condition id -> calibration point, for every condition of a calibration study."""
+    study = protocol.studies[study_id]
+    classes = study["calibration"]["profile_classes"]
+    return {c["id"]: point(protocol, classes, c) for c in study["conditions"]}
+
+
+def calibration_runs(protocol, study_id: str, runs: pd.DataFrame) -> tuple[pd.DataFrame, int]:
+    """The run-table rows the builders take, and how many were excluded.
+
+    Adds ``profile_class``, ``angle_deg``, ``speed_mps`` (from the condition) and ``action``
+    (= ``controller_action``: neutral for the DART arm, the preset id otherwise). Runs that
+    fail the time-base check are excluded (SPEC §8: excluded from analysis and counted);
+    the pair of an excluded run then lacks an arm and drops out of the paired tables.
+    """
+    keyed = runs.copy()
+    table = pd.DataFrame.from_dict(points(protocol, study_id), orient="index")
+    for column in POINT_COLUMNS:
+        keyed[column] = keyed["condition"].map(table[column])
+    keyed["action"] = keyed["controller_action"]
+    kept = keyed[keyed["gate_timebase_ok"].astype(bool)].reset_index(drop=True)
+    return kept, len(keyed) - len(kept)
+
+
+def build(protocol, study_id: str, runs: pd.DataFrame, table: str) -> pd.DataFrame:
+    """One calibration table (``TABLES``) from the calibration runs of ``calibration_runs``.
+
+    CalMap and baseline are built with their default query parameters (a query's support
+    comes from the run spec, docs/selector.md section 6); the outcome table with the study's
+    ``calibration.outcome_rule``, which travels in its rows.
+    """
+    from sim.control.baseline import BaselineTable
+    from sim.control.calmap import CalMap
+    from sim.control.outcome import OutcomeParams, OutcomeRule, OutcomeTable
+
+    rule = OutcomeRule(**protocol.studies[study_id]["calibration"]["outcome_rule"])
+    builders = {
+        "calmap": lambda: CalMap.from_calibration(runs),
+        "outcome": lambda: OutcomeTable.from_calibration(runs, OutcomeParams(rule=rule)),
+        "baseline": lambda: BaselineTable.from_calibration(runs),
+    }
+    return builders[table]().to_frame()
+
+
+def records(frame: pd.DataFrame) -> list[dict[str, Any]]:
+    """Rows as JSON-safe mappings (numpy scalars to Python), the embedded form."""
+    return [{k: (v.item() if isinstance(v, np.generic) else v) for k, v in row.items()}
+            for row in frame.to_dict(orient="records")]
+
+
+def digest(frame: pd.DataFrame) -> str:
+    """Content hash of a table: SHA-256 of the canonical JSON of its rows (the
+    ``pipeline.canonical`` form), independent of file layout and Parquet metadata."""
+    return sha256_of(records(frame))

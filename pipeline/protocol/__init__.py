@@ -1,0 +1,43 @@
+"""The protocol stage: load, validate, freeze and design-check a preregistered profile.
+
+Modules (one concern each):
+
+- ``loader``: parse the profile's closure, validate it against the JSON Schemas, build the
+  ``Protocol`` (its public names are re-exported here);
+- ``strict_yaml``: the YAML parser protocol files are read with (duplicate keys refused);
+- ``rules``: the semantic rules JSON Schema cannot express (ids, arms, contrasts, ...);
+- ``located``: located conditions, resolved from the stage-2 lock at load;
+- ``canonical``: the canonical JSON form and SHA-256 every hash is taken over;
+- ``freeze``: the preregistration lock ``protocol/prereg.lock`` and the protocol stamp;
+- ``design``: the design check (every confirmatory contrast can reach alpha);
+- ``platform``: vehicle and terrain documents with a study's overrides merged in;
+- ``errors``: ``ProtocolError``, the one error a refused protocol raises (file, field, rule).
+"""
+
+from pipeline.protocol.loader import (
+    PROTOCOL_DIR,
+    SCHEMA_DIR,
+    SHARED_FILES,
+    Protocol,
+    available_profiles,
+    format_path,
+    load,
+    load_schema,
+    parse_file,
+    schema_name,
+    validate,
+)
+
+__all__ = [
+    "PROTOCOL_DIR",
+    "SCHEMA_DIR",
+    "SHARED_FILES",
+    "Protocol",
+    "available_profiles",
+    "format_path",
+    "load",
+    "load_schema",
+    "parse_file",
+    "schema_name",
+    "validate",
+]

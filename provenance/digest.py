@@ -1,0 +1,47 @@
+"""Content hashes of outputs: what a record *holds*, independent of how it was written.
+
+``table_sha256`` hashes a Parquet table's data (column names, types and values, in row
+order) and not its schema metadata, so the same records written by another commit, with
+another provenance dict, hash equal, and a changed value does not. ``spec_sha256`` hashes
+a session spec's ``session`` and ``runs`` (what the simulator is asked to do), not its
+provenance. Both are SHA-256 (FIPS 180-4) in lowercase hex.
+"""
+
+import hashlib
+import json
+from pathlib import Path
+from typing import Any
+
+import pyarrow as pa
+import pyarrow.parquet as pq
+
+
+def table_sha256(path: Path) -> str:
+    """SHA-256 of the Arrow IPC stream of the table at ``path`` with its schema metadata
+    removed and its chunks combined (a canonical byte form of the records)."""
+    table = pq.read_table(path).replace_schema_metadata(None).combine_chunks()
+    sink = pa.BufferOutputStream()
+    with pa.ipc.new_stream(sink, table.schema) as writer:
+        writer.write_table(table)
+    return hashlib.sha256(sink.getvalue().to_pybytes()).hexdigest()
+
+
+def spec_sha256(spec: dict[str, Any]) -> str:
+    """SHA-256 of a session spec's ``session`` and ``runs`` as canonical JSON (sorted keys,
+    no whitespace, UTF-8)."""
+    content = {"session": spec["session"], "runs": spec["runs"]}
+    text = json.dumps(content, sort_keys=True, separators=(",", ":"), ensure_ascii=False)
+    return hashlib.sha256(text.encode("utf-8")).hexdigest()
+
+
+def result_fingerprints(results: Path) -> dict[str, str]:
+    """Relative path -> content hash of every Parquet table and session spec under
+    ``results`` (logs, the report and images excluded)."""
+    results = Path(results)
+    out = {}
+    for path in sorted(results.rglob("*.parquet")):
+        out[path.relative_to(results).as_posix()] = table_sha256(path)
+    for path in sorted((results / "specs").rglob("*.json")):
+        spec = json.loads(path.read_text(encoding="utf-8"))
+        out[path.relative_to(results).as_posix()] = spec_sha256(spec)
+    return dict(sorted(out.items()))
