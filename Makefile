@@ -7,6 +7,7 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.lock-installed
 PROFILE ?= default
 PROTOCOL ?= default
+PROTOCOL_DIR ?= protocol
 CORES  ?= 2
 
 .PHONY: run test test-all test-slurm lint bench freeze unlock lock clean-results
@@ -18,13 +19,14 @@ $(STAMP): requirements.lock
 	$(BIN)/pip check
 	touch $(STAMP)
 
-# Two invocations: the first locks stage 1 of boundary location (protocol/stage2.lock)
+# Two invocations: the first locks stage 1 of boundary location (results/stage2.lock)
 # when a located condition waits for it, the second builds the rest (a no-op if done).
+# The ci test profile: make run PROTOCOL=ci PROTOCOL_DIR=tests/protocol
 run: $(STAMP)
 	$(BIN)/snakemake --workflow-profile workflow/profiles/$(PROFILE) --cores $(CORES) \
-	  --config protocol_profile=$(PROTOCOL)
+	  --config protocol_profile=$(PROTOCOL) protocol_dir=$(PROTOCOL_DIR)
 	$(BIN)/snakemake --workflow-profile workflow/profiles/$(PROFILE) --cores $(CORES) \
-	  --config protocol_profile=$(PROTOCOL)
+	  --config protocol_profile=$(PROTOCOL) protocol_dir=$(PROTOCOL_DIR)
 
 test: $(STAMP)
 	$(BIN)/pytest -m "not slow and not slurm" -n auto --dist loadfile
@@ -44,11 +46,11 @@ bench: $(STAMP)
 	$(BIN)/python benchmarks/bench_pipeline.py
 
 freeze: $(STAMP)
-	$(BIN)/python -m pipeline freeze $(if $(REASON),--reason "$(REASON)")
+	$(BIN)/python -m pipeline --protocol-dir $(PROTOCOL_DIR) freeze $(if $(REASON),--reason "$(REASON)")
 
 unlock: $(STAMP)
 	$(BIN)/snakemake --workflow-profile workflow/profiles/$(PROFILE) --unlock \
-	  --config protocol_profile=$(PROTOCOL)
+	  --config protocol_profile=$(PROTOCOL) protocol_dir=$(PROTOCOL_DIR)
 
 lock:
 	$(PYTHON) -m venv /tmp/dart-s-lock-venv

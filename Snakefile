@@ -58,7 +58,7 @@ PENDING_SOURCES = pending_sources()
 
 onsuccess:
     if PENDING_SOURCES:
-        print("stage 1 of boundary location locked in protocol/stage2.lock; run again to "
+        print(f"stage 1 of boundary location locked in {layout.STAGE2_LOCK}; run again to "
               "build stage 2 and the report (make run does)")
 
 

@@ -35,13 +35,17 @@ def _timed(cmd: list[str], cwd: Path) -> float:
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--profile", default="ci", help="protocol profile (protocol/profiles/)")
+    ap.add_argument("--profile", default="ci", help="protocol profile")
+    ap.add_argument("--protocol-dir", default=None,
+                    help="its directory (default: tests/protocol for ci, else protocol)")
     args = ap.parse_args()
+    protocol_dir = args.protocol_dir or ("tests/protocol" if args.profile == "ci" else "protocol")
     with tempfile.TemporaryDirectory(prefix="dart-s-bench-") as tmp:
         work = make_workdir(Path(tmp))
         dag_wall = _timed([sys.executable, "-m", "snakemake", "--workflow-profile",
                            "workflow/profiles/default", "--cores", "1", "--config",
-                           f"protocol_profile={args.profile}"], work)
+                           f"protocol_profile={args.profile}", f"protocol_dir={protocol_dir}"],
+                          work)
         specs = sorted((work / "results" / "specs").rglob("*.json"))
         session_wall, runs, simulated = 0.0, 0, 0.0
         for i, spec in enumerate(specs):

@@ -38,7 +38,7 @@ from pathlib import Path
 import pyarrow.parquet as pq
 
 import provenance
-from pipeline import boundary, calibration, protocol, tables
+from pipeline import boundary, calibration, layout, protocol, tables
 from pipeline.audits import branch_fidelity, perturbation
 from pipeline.boundary import stage2
 from pipeline.calibration import gatetable
@@ -49,7 +49,7 @@ from pipeline.sessions import embedding, expand
 
 def _frozen(args) -> protocol.Protocol:
     """The validated profile, refused unless frozen and design-checked."""
-    proto = protocol.load(args.profile, args.protocol_dir)
+    proto = protocol.load(args.profile, args.protocol_dir, stage2_lock=args.stage2_lock)
     freeze.verify(proto)
     design.check(proto)
     return proto
@@ -220,13 +220,13 @@ def cmd_boundary(args) -> None:
     chosen = selection.chosen["condition"] if selection.found else None
     table["chosen"] = table["condition"] == chosen
     stage1_sha256 = stage2.records_sha256({args.study: runs})
-    stage2.lock_selection(proto.root, f"{proto.profile}/{args.study}", proto.sha256,
+    stage2.lock_selection(args.stage2_lock, f"{proto.profile}/{args.study}", proto.sha256,
                           stage1_sha256, selection)
     provenance.write_table(table, args.out, provenance.make(
         proto, study=args.study, **_upstream(prov), stage1_sha256=stage1_sha256,
         baseline_arm=block["baseline_arm"], treatment_arm=block["treatment_arm"],
         endpoint=block["endpoint"], selection=json.loads(
-            json.dumps(selection.as_record(), default=stage2._plain))))
+            json.dumps(selection.as_record(), default=stage2.json_safe))))
     print(selection.reason)
 
 
@@ -282,7 +282,10 @@ def cmd_report(args) -> None:
 def parser() -> argparse.ArgumentParser:
     top = argparse.ArgumentParser(prog="python -m pipeline", description=__doc__,
                                   formatter_class=argparse.RawDescriptionHelpFormatter)
-    top.add_argument("--protocol-dir", type=Path, default=protocol.PROTOCOL_DIR)
+    top.add_argument("--protocol-dir", type=Path, default=protocol.PROTOCOL_DIR,
+                     help="the protocol directory (profiles/, studies/, claims/, prereg.lock)")
+    top.add_argument("--stage2-lock", type=Path, default=Path(layout.STAGE2_LOCK),
+                     help="the stage-2 lock of boundary location (default: %(default)s)")
     sub = top.add_subparsers(dest="command", required=True)
     p = sub.add_parser("freeze", help="validate and freeze profiles into prereg.lock")
     p.add_argument("--profile", action="append", help="profile to freeze (default: all)")

@@ -1,24 +1,27 @@
 """The stage-2 lock: the located confirmatory conditions, fixed once from stage-1 data.
 
-``protocol/stage2.lock`` (JSON)::
+``results/stage2.lock`` (JSON; ``pipeline.layout.STAGE2_LOCK``), published with the
+results it governs::
 
     {"format": 1,
      "selections": {"<profile>/<selection id>": {
          "protocol_sha256": ..., "stage1_sha256": ..., "rule": {...},
-         "chosen": {...} | null, "reason": ..., "code_version": {...},
-         "locked_at_utc": ...}}}
+         "chosen": {...} | null, "reason": ..., "code_version": {...}}}}
 
 The first time a selection is made its entry is written; afterwards the same protocol
 and the same stage-1 data give the same entry back (idempotent), and anything else is
 refused: a changed stage-1 result, a changed rule, or a protocol re-freeze after the lock.
-So the located condition cannot be re-picked after seeing stage-2 data (issue 7 §2).
+So the located condition cannot be re-picked after seeing stage-2 data (paper Sec. V
+locates the boundary before the confirmatory runs at it). The lock holds no wall-clock
+time: the DAG orders it (every stage-2 session spec depends on the stage-1 table whose
+job writes the entry).
 
 The stage-1 hash is over the *records* of the stage-1 run tables (values and column
 names, rows in run-id order), not over Parquet bytes or provenance metadata, so a rerun
 of the same sessions with the same code hashes equal and a changed record does not.
 """
 
-import datetime as _dt
+import fcntl
 import json
 import math
 from pathlib import Path
@@ -28,22 +31,17 @@ import pandas as pd
 
 import provenance
 from pipeline.boundary.selection import Selection
+from pipeline.protocol import located, lockfile
 from pipeline.protocol.canonical import sha256_of
 from pipeline.protocol.errors import ProtocolError
 
-LOCK_NAME = "stage2.lock"
 
-
-def lock_path(root: Path) -> Path:
-    return Path(root) / LOCK_NAME
-
-
-def _plain(value: Any) -> Any:
+def json_safe(value: Any) -> Any:
     """A JSON-safe cell: NaN/NA → None, numpy scalars → Python, containers recursively."""
     if isinstance(value, list | tuple):
-        return [_plain(v) for v in value]
+        return [json_safe(v) for v in value]
     if hasattr(value, "tolist") and not isinstance(value, str):
-        return _plain(value.tolist())
+        return json_safe(value.tolist())
     if value is None or (isinstance(value, float) and math.isnan(value)):
         return None
     if pd.api.types.is_scalar(value) and pd.isna(value):
@@ -57,48 +55,39 @@ def records_sha256(tables: dict[str, pd.DataFrame]) -> str:
     for study, frame in sorted(tables.items()):
         ordered = frame.sort_values("run_id", kind="stable")[sorted(frame.columns)]
         content[study] = {"columns": list(ordered.columns),
-                          "rows": [[_plain(v) for v in row]
+                          "rows": [[json_safe(v) for v in row]
                                    for row in ordered.itertuples(index=False)]}
     return sha256_of(content)
 
 
-def read_lock(root: Path) -> dict[str, Any]:
-    path = lock_path(root)
-    if not path.is_file():
-        return {"format": 1, "selections": {}}
-    try:
-        lock = json.loads(path.read_text(encoding="utf-8"))
-    except json.JSONDecodeError as exc:
-        raise ProtocolError(str(path), "", "stage-2 lock is not valid JSON", str(exc)) from exc
-    if "selections" not in lock:
-        raise ProtocolError(str(path), "selections", "lock field missing")
-    return lock
-
-
-def lock_selection(root: Path, key: str, protocol_sha256: str, stage1_sha256: str,
+def lock_selection(path: Path, key: str, protocol_sha256: str, stage1_sha256: str,
                    selection: Selection) -> dict[str, Any]:
-    """Write the entry for ``key`` the first time; return the locked entry.
+    """Write the entry for ``key`` in the lock at ``path`` the first time; return the
+    locked entry. The read-modify-write holds an exclusive ``flock`` on a sibling file, so
+    two boundary jobs of one invocation cannot lose each other's entry.
 
     Raises ``ProtocolError`` if ``key`` is locked with another protocol hash, stage-1
     hash or rule: the stage-2 conditions were fixed from other data.
     """
-    path = lock_path(root)
-    lock = read_lock(root)
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
     current = {"protocol_sha256": protocol_sha256, "stage1_sha256": stage1_sha256,
-               **json.loads(json.dumps(selection.as_record(), default=_plain))}
-    entry = lock["selections"].get(key)
-    if entry is not None:
-        for name, rule in (("protocol_sha256", "protocol re-frozen after the stage-2 lock"),
-                           ("stage1_sha256", "stage-1 result changed after the stage-2 lock"),
-                           ("rule", "selection rule changed after the stage-2 lock")):
-            if entry[name] != current[name]:
-                raise ProtocolError(str(path), f"selections.{key}.{name}", rule,
-                                    f"locked {entry[name]!r}, now {current[name]!r}; the "
-                                    "located conditions stand as locked")
-        return entry
-    entry = {**current, "code_version": provenance.code_version(),
-             "locked_at_utc": _dt.datetime.now(_dt.UTC).replace(microsecond=0).isoformat()}
-    lock["selections"][key] = entry
-    text = json.dumps(lock, indent=2, sort_keys=True) + "\n"
-    provenance.atomic_write_bytes(path, text.encode("utf-8"))
+               **json.loads(json.dumps(selection.as_record(), default=json_safe))}
+    with open(path.with_name(f".{path.name}.flock"), "w") as guard:
+        fcntl.flock(guard, fcntl.LOCK_EX)
+        lock = located.read_stage2_lock(path)
+        entry = lock["selections"].get(key)
+        if entry is not None:
+            for name, rule in (
+                    ("protocol_sha256", "protocol re-frozen after the stage-2 lock"),
+                    ("stage1_sha256", "stage-1 result changed after the stage-2 lock"),
+                    ("rule", "selection rule changed after the stage-2 lock")):
+                if entry[name] != current[name]:
+                    raise ProtocolError(str(path), f"selections.{key}.{name}", rule,
+                                        f"locked {entry[name]!r}, now {current[name]!r}; "
+                                        "the located conditions stand as locked")
+            return entry
+        entry = {**current, "code_version": provenance.code_version()}
+        lock["selections"][key] = entry
+        lockfile.write(path, lock)
     return entry

@@ -21,8 +21,7 @@ from pathlib import Path
 from typing import Any
 
 import provenance
-from pipeline import protocol
-from pipeline.protocol import design
+from pipeline.protocol import design, loader, lockfile
 from pipeline.protocol.errors import ProtocolError
 
 LOCK_NAME = "prereg.lock"
@@ -37,17 +36,9 @@ def lock_path(root: Path) -> Path:
 
 def read_lock(root: Path) -> dict[str, Any]:
     """The lock, or an empty one if none has been written."""
-    path = lock_path(root)
-    if not path.is_file():
-        return {"format": 1, "canonical_form": CANONICAL_FORM, "profiles": {}, "history": []}
-    try:
-        lock = json.loads(path.read_text(encoding="utf-8"))
-    except json.JSONDecodeError as exc:
-        raise ProtocolError(str(path), "", "lock is not valid JSON", str(exc)) from exc
-    for key in ("profiles", "history"):
-        if key not in lock:
-            raise ProtocolError(str(path), key, "lock field missing")
-    return lock
+    return lockfile.read(lock_path(root), lambda: {"format": 1, "canonical_form": CANONICAL_FORM,
+                                                   "profiles": {}, "history": []},
+                         ("profiles", "history"), "lock")
 
 
 def file_changes(frozen: dict[str, str], current: dict[str, str]) -> dict[str, list[str]]:
@@ -62,7 +53,7 @@ def describe_changes(changes: dict[str, list[str]]) -> str:
     return "; ".join(parts) or "no file differs (hash scheme changed)"
 
 
-def freeze(root: Path = protocol.PROTOCOL_DIR, profiles: list[str] | None = None,
+def freeze(root: Path = loader.PROTOCOL_DIR, profiles: list[str] | None = None,
            reason: str = "") -> list[dict[str, Any]]:
     """Validate and freeze ``profiles`` (all by default); return the new history entries.
 
@@ -70,8 +61,8 @@ def freeze(root: Path = protocol.PROTOCOL_DIR, profiles: list[str] | None = None
     invalid profile freezes nothing. A profile whose hash is unchanged is left alone.
     """
     root = Path(root)
-    names = profiles or protocol.available_profiles(root)
-    loaded = [protocol.load(name, root) for name in names]
+    names = profiles or loader.available_profiles(root)
+    loaded = [loader.load(name, root) for name in names]
     for proto in loaded:
         design.check(proto)
     lock = read_lock(root)
@@ -97,12 +88,11 @@ def freeze(root: Path = protocol.PROTOCOL_DIR, profiles: list[str] | None = None
     lock["format"] = 1
     lock["canonical_form"] = CANONICAL_FORM
     if entries:
-        text = json.dumps(lock, indent=2, sort_keys=True) + "\n"
-        provenance.atomic_write_bytes(lock_path(root), text.encode("utf-8"))
+        lockfile.write(lock_path(root), lock)
     return entries
 
 
-def verify(proto: protocol.Protocol) -> dict[str, Any]:
+def verify(proto: loader.Protocol) -> dict[str, Any]:
     """Refuse a protocol that differs from its frozen version; return the lock entry."""
     path = str(lock_path(proto.root))
     lock = read_lock(proto.root)
@@ -119,13 +109,13 @@ def verify(proto: protocol.Protocol) -> dict[str, Any]:
     return entry
 
 
-def stamp_content(proto: protocol.Protocol) -> dict[str, Any]:
+def stamp_content(proto: loader.Protocol) -> dict[str, Any]:
     """The protocol stamp: profile, hash, per-file hashes and the design-check rows."""
     return {"profile": proto.profile, "protocol_sha256": proto.sha256,
             "files": proto.file_hashes, "design": design.design_rows(proto)}
 
 
-def refresh_stamp(proto: protocol.Protocol, path: Path) -> bool:
+def refresh_stamp(proto: loader.Protocol, path: Path) -> bool:
     """Write the stamp at ``path`` unless it already records this protocol hash.
 
     Every data job depends on the stamp, so rewriting it (after a re-freeze, or a revert

@@ -125,13 +125,16 @@ def parse_file(root: Path, rel: str) -> Any:
 @dataclass(frozen=True)
 class Protocol:
     """A validated protocol profile: ``documents`` maps closure paths to content;
-    ``stage2_selections`` is the ``selections`` of ``protocol/stage2.lock`` when loaded
-    (not part of the hash: it resolves located conditions, ``pipeline.located``)."""
+    ``stage2_selections`` is the ``selections`` of the stage-2 lock at ``stage2_lock``
+    when loaded (not part of the hash: it resolves located conditions,
+    ``pipeline.protocol.located``); None means no lock was read (every located condition
+    pending)."""
 
     profile: str
     root: Path
     documents: dict[str, Any] = field(repr=False)
     stage2_selections: dict[str, Any] = field(default_factory=dict, repr=False)
+    stage2_lock: Path | None = None
 
     def path(self, rel: str) -> str:
         """Display path of a closure file (``protocol/studies/x.yaml``)."""
@@ -286,8 +289,10 @@ def available_profiles(root: Path = PROTOCOL_DIR) -> list[str]:
     return sorted(p.stem for p in (root / "profiles").glob("*.yaml"))
 
 
-def load(profile: str, root: Path = PROTOCOL_DIR) -> Protocol:
-    """Parse, validate (schema, then semantics) and return one profile."""
+def load(profile: str, root: Path = PROTOCOL_DIR, stage2_lock: Path | None = None) -> Protocol:
+    """Parse, validate (schema, then semantics) and return one profile; its located
+    conditions are resolved from the stage-2 lock at ``stage2_lock`` (none read if None:
+    every located condition pending)."""
     root = Path(root)
     prof_rel = f"profiles/{profile}.yaml"
     if not (root / prof_rel).is_file():
@@ -306,8 +311,8 @@ def load(profile: str, root: Path = PROTOCOL_DIR) -> Protocol:
             raise ProtocolError(str(root / prof_rel), f"{key}[{index}]", f"unknown {kind}",
                                 f"'{name}': no file {root / rel}")
         documents[rel] = parse_file(root, rel)
-    from pipeline.boundary import stage2
-
-    protocol = Protocol(profile, root, documents, stage2.read_lock(root)["selections"])
+    selections = located_mod.read_stage2_lock(stage2_lock)["selections"]
+    protocol = Protocol(profile, root, documents, selections,
+                        Path(stage2_lock) if stage2_lock is not None else None)
     semantics.check(protocol)
     return protocol

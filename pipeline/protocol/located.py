@@ -1,9 +1,9 @@
-"""Located conditions: stage 2 of boundary location (issue 7 §2; docs/pipeline.md §6b).
+"""Located conditions: stage 2 of boundary location (paper Sec. V; docs/protocol.md).
 
 A study condition may read ``{id: located, located_from: <boundary study>}`` instead of
 naming a terrain and a speed. It then takes the terrain (with overrides) and the entry
 speed of the stage-1 condition that the boundary study's preregistered selection rule
-chose, as fixed in ``protocol/stage2.lock`` under ``<profile>/<boundary study>``
+chose, as fixed in the stage-2 lock (``results/stage2.lock``) under ``<profile>/<boundary study>``
 (``pipeline.stage2``). Its status is one of
 
 - ``resolved``: the lock entry chose a condition; the located condition runs there;
@@ -19,8 +19,10 @@ refused (the protocol was re-frozen after the lock).
 
 from collections.abc import Mapping
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Any
 
+from pipeline.protocol import lockfile
 from pipeline.protocol.errors import ProtocolError
 
 RESOLVED, NO_POINT, PENDING = "resolved", "none", "pending"
@@ -44,6 +46,15 @@ class Located:
         return {"source": self.source, "status": self.status, "reason": self.reason,
                 "stage1_condition": self.stage1_condition,
                 "stage1_sha256": self.stage1_sha256}
+
+
+def read_stage2_lock(path: Path | None) -> dict[str, Any]:
+    """The stage-2 lock at ``path`` (``pipeline.boundary.stage2`` writes it), or an empty
+    one if there is none or ``path`` is None."""
+    empty = {"format": 1, "selections": {}}
+    if path is None:
+        return empty
+    return lockfile.read(Path(path), lambda: empty, ("selections",), "stage-2 lock")
 
 
 def is_located(condition: Mapping) -> bool:
@@ -89,7 +100,7 @@ def resolve(protocol, selections: Mapping[str, Any]) -> dict[tuple[str, str], Lo
             if entry is None:
                 out[study_id, condition["id"]] = Located(
                     study_id, condition["id"], source, PENDING,
-                    f"stage 1 '{source}' is not locked yet (protocol/stage2.lock has no "
+                    f"stage 1 '{source}' is not locked yet (the stage-2 lock has no "
                     f"entry '{key}')", None, None)
                 continue
             _check_entry(protocol, key, entry, source)
@@ -102,7 +113,7 @@ def resolve(protocol, selections: Mapping[str, Any]) -> dict[tuple[str, str], Lo
 
 
 def _check_entry(protocol, key: str, entry: Mapping, source: str) -> None:
-    lock = protocol.path("stage2.lock")
+    lock = str(protocol.stage2_lock)
     if entry["protocol_sha256"] != protocol.sha256:
         raise ProtocolError(lock, f"selections.{key}.protocol_sha256",
                             "protocol re-frozen after the stage-2 lock",

@@ -137,7 +137,8 @@ def boundary_blocks(protocol, scans: dict[str, pd.DataFrame], table) -> list[Blo
              "arm (B) at every grid point (designed ramp angle, entry speed); each ladder "
              "study estimates the session-equal effect B - A per speed. The selection rule "
              "preregistered in the study file picks the stage-2 condition; the pick is fixed "
-             "in protocol/stage2.lock with the hash of the stage-1 records. Stage 2: a "
+             "in the stage-2 lock results/stage2.lock (published with the results) with the hash "
+             "of the stage-1 records, before any stage-2 session is specified. Stage 2: a "
              "located condition of a later study runs at the picked condition, in the same "
              "claim family as the paper's condition (Holm covers both); with no pick its "
              "contrasts are listed as not run and count with p = 1.")]

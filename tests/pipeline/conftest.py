@@ -9,11 +9,29 @@ import yaml
 REPO = Path(__file__).resolve().parents[2]
 
 
+TEST_PROTOCOL = REPO / "tests" / "protocol"
+"""The ci test protocol: profiles/ci.yaml, its studies and claims, links to protocol/'s
+shared files, and its own prereg.lock."""
+
+
+REPOSITORY_PROFILES = ("ci", "default", "full")
+"""Every profile of the repository: the paper's (protocol/) and the ci test profile."""
+
+
+def repository_protocol(profile: str) -> Path:
+    """The directory a repository profile lives in: tests/protocol for ci, else protocol/."""
+    return TEST_PROTOCOL if profile == "ci" else REPO / "protocol"
+
+
 @pytest.fixture
 def protocol_dir(tmp_path: Path) -> Path:
-    """A copy of protocol/ (without its lock) that a test may edit freely."""
+    """One directory a test may edit freely: a copy of protocol/ (without its lock) with the
+    ci test protocol's profile, studies and claims added, so that every profile loads from
+    it."""
     target = tmp_path / "protocol"
     shutil.copytree(REPO / "protocol", target, ignore=shutil.ignore_patterns("prereg.lock"))
+    for folder in ("profiles", "studies", "claims"):
+        shutil.copytree(TEST_PROTOCOL / folder, target / folder, dirs_exist_ok=True)
     return target
 
 

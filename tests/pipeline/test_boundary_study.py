@@ -7,7 +7,7 @@ import pytest
 from pipeline import boundary, protocol
 from pipeline.protocol.errors import ProtocolError
 
-from .conftest import REPO, edit_yaml
+from .conftest import REPO, TEST_PROTOCOL, edit_yaml
 
 STUDY = "ci_boundary"
 
@@ -84,7 +84,7 @@ def test_grid_point_needs_a_ramp_angle(protocol_dir):
 
 
 def test_design_points_are_designed_angle_and_entry_speed():
-    proto = protocol.load("ci", REPO / "protocol")
+    proto = protocol.load("ci", TEST_PROTOCOL)
     assert proto.boundary_studies == [STUDY, "ci_ladder"]
     assert boundary.design_points(proto, STUDY) == {
         "a20_r1_v7_5": (20.0, 7.5), "a20_r1_v8_5": (20.0, 8.5),

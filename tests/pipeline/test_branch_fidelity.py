@@ -20,7 +20,7 @@ from pipeline.report.render.document import Heading, Table, Text
 from pipeline.report.sections import branch_fidelity as report
 from pipeline.report.sections import claims
 
-from .conftest import REPO, edit_yaml
+from .conftest import TEST_PROTOCOL, edit_yaml, repository_protocol
 
 CAL, CLS, ANGLE = "ci_calibration", "ci_tabletop_r1", 20.0
 SPEEDS = (7.5, 8.5)
@@ -59,7 +59,7 @@ def _edit(protocol_dir, change):
 def ci_protocol():
     """The repository's ci profile: ci_calibration audits ci_selector's DART-S arm (δα = 0,
     δv = 0.1 m/s, radii 0.75) with boundary inset 0.5."""
-    return protocol.load("ci", REPO / "protocol")
+    return protocol.load("ci", TEST_PROTOCOL)
 
 
 def _audit(proto, tables, decide=perturbation.decide) -> pd.DataFrame:
@@ -240,7 +240,7 @@ def test_malformed_block_names_the_field(protocol_dir, change, field, rule):
 def test_default_full_and_ci_audit_their_calibration_studies():
     for name, studies in (("ci", [CAL]), ("default", ["calibration_tabletop"]),
                           ("full", ["calibration_tabletop", "calibration_full"])):
-        assert protocol.load(name, REPO / "protocol").branch_fidelity_studies == studies
+        assert protocol.load(name, repository_protocol(name)).branch_fidelity_studies == studies
 
 
 def _provenance(eligible: int):

@@ -12,14 +12,14 @@ from pipeline.protocol.errors import ProtocolError
 from pipeline.sessions import embedding, expand, seeds
 from sim.control.selector import VARIANTS
 
-from .conftest import REPO, edit_yaml
+from .conftest import REPO, TEST_PROTOCOL, edit_yaml, repository_protocol
 
 CAL, SEL = "ci_calibration", "ci_selector"
 
 
 @pytest.fixture(scope="module")
 def ci():
-    return protocol.load("ci", REPO / "protocol")
+    return protocol.load("ci", TEST_PROTOCOL)
 
 
 def _refused(protocol_dir, profile="ci"):
@@ -143,7 +143,7 @@ def test_points_are_class_designed_angle_and_commanded_speed():
 
 @pytest.mark.parametrize("profile", ["ci", "default"])
 def test_calibration_sessions_are_disjoint_from_evaluation_sessions(profile):
-    proto = protocol.load(profile, REPO / "protocol")
+    proto = protocol.load(profile, repository_protocol(profile))
     def session_seeds(study_ids):
         return {seeds.session_seed(seeds.session_entropy(
                     proto.studies[s]["seed"], proto.sha256, s, c, n))

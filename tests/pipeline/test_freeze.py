@@ -9,13 +9,13 @@ from pipeline.protocol import freeze
 from pipeline.protocol.canonical import canonical_json, sha256_of
 from pipeline.protocol.errors import ProtocolError
 
-from .conftest import REPO, edit_yaml
+from .conftest import REPOSITORY_PROFILES, edit_yaml, repository_protocol
 
 
 def test_committed_lock_matches_committed_protocol():
     """The repository's prereg.lock freezes the current protocol (else: make freeze)."""
-    for name in protocol.available_profiles(REPO / "protocol"):
-        freeze.verify(protocol.load(name, REPO / "protocol"))
+    for name in REPOSITORY_PROFILES:
+        freeze.verify(protocol.load(name, repository_protocol(name)))
 
 
 def test_canonical_form_ignores_key_order_not_values():

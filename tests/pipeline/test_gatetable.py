@@ -11,14 +11,14 @@ from pipeline.calibration import gatetable
 from pipeline.protocol.errors import ProtocolError
 from pipeline.sessions import embedding, expand
 
-from .conftest import REPO, edit_yaml
+from .conftest import TEST_PROTOCOL, edit_yaml
 
 CAL, GATE = "ci_calibration", "ci_gate"
 
 
 @pytest.fixture(scope="module")
 def ci():
-    return protocol.load("ci", REPO / "protocol")
+    return protocol.load("ci", TEST_PROTOCOL)
 
 
 def _runs(points: dict[tuple[float, float], list[tuple[bool, float]]],

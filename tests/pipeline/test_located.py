@@ -7,8 +7,7 @@ import math
 import pandas as pd
 import pytest
 
-from pipeline import protocol, tables
-from pipeline.boundary import stage2
+from pipeline import layout, protocol, tables
 from pipeline.protocol import located
 from pipeline.protocol.errors import ProtocolError
 from pipeline.sessions import expand
@@ -19,7 +18,8 @@ PROFILE, STUDY = "ci", "ci_stage2"
 
 
 def _lock(protocol_dir, **chosen):
-    """Write protocol/stage2.lock with a selection per boundary study of the ci profile:
+    """Write the stage-2 lock (``_lock_path``) with a selection per boundary study of the ci
+    profile:
     ``chosen[source]`` is a condition id, or None for "no point"."""
     sha = protocol.load(PROFILE, protocol_dir).sha256
     selections = {
@@ -28,8 +28,19 @@ def _lock(protocol_dir, **chosen):
             "rule": {"kind": "x"}, "reason": f"{source} reason",
             "chosen": None if condition is None else {"condition": condition}}
         for source, condition in chosen.items()}
-    stage2.lock_path(protocol_dir).write_text(json.dumps({"format": 1,
-                                                          "selections": selections}))
+    _lock_path(protocol_dir).write_text(json.dumps({"format": 1, "selections": selections}))
+
+
+def _lock_path(protocol_dir):
+    """Where a test's stage-2 lock lives: results/stage2.lock beside the protocol copy."""
+    path = protocol_dir.parent / layout.STAGE2_LOCK
+    path.parent.mkdir(parents=True, exist_ok=True)
+    return path
+
+
+def _load(protocol_dir):
+    """The ci profile with its located conditions resolved from the test's lock."""
+    return protocol.load(PROFILE, protocol_dir, stage2_lock=_lock_path(protocol_dir))
 
 
 def _conditions(proto):
@@ -37,7 +48,7 @@ def _conditions(proto):
 
 
 def test_without_a_lock_the_located_conditions_are_pending(protocol_dir):
-    proto = protocol.load(PROFILE, protocol_dir)
+    proto = _load(protocol_dir)
     states = located.of_study(proto.located, STUDY)
     assert {c: s.status for c, s in states.items()} == {
         "located_gap": located.PENDING, "located_valley": located.PENDING}
@@ -51,7 +62,7 @@ def test_without_a_lock_the_located_conditions_are_pending(protocol_dir):
 
 def test_a_locked_choice_gives_the_stage1_terrain_and_speed(protocol_dir):
     _lock(protocol_dir, ci_boundary="a25_r1_v8_5", ci_ladder=None)
-    proto = protocol.load(PROFILE, protocol_dir)
+    proto = _load(protocol_dir)
     conditions = _conditions(proto)
     assert list(conditions) == ["a20_r1_v8", "located_gap"]
     source = next(c for c in proto.studies["ci_boundary"]["conditions"]
@@ -72,7 +83,7 @@ def test_a_locked_choice_gives_the_stage1_terrain_and_speed(protocol_dir):
 
 def test_no_point_drops_the_condition_and_its_contrasts_do_not_run(protocol_dir):
     _lock(protocol_dir, ci_boundary="a20_r1_v7_5", ci_ladder=None)
-    proto = protocol.load(PROFILE, protocol_dir)
+    proto = _load(protocol_dir)
     assert "located_valley" not in _conditions(proto)
     with pytest.raises(ProtocolError, match=r"located condition not run \(none\)"):
         expand.session_spec(proto, STUDY, "located_valley", 1, {})
@@ -82,10 +93,10 @@ def test_no_point_drops_the_condition_and_its_contrasts_do_not_run(protocol_dir)
 
 def test_the_choice_does_not_steer_seeds(protocol_dir):
     _lock(protocol_dir, ci_boundary="a20_r1_v7_5", ci_ladder=None)
-    first = expand.session_spec(protocol.load(PROFILE, protocol_dir), STUDY, "located_gap", 1,
+    first = expand.session_spec(_load(protocol_dir), STUDY, "located_gap", 1,
                                 {})
     _lock(protocol_dir, ci_boundary="a25_r1_v8_5", ci_ladder=None)
-    second = expand.session_spec(protocol.load(PROFILE, protocol_dir), STUDY, "located_gap",
+    second = expand.session_spec(_load(protocol_dir), STUDY, "located_gap",
                                  1, {})
     assert first["session"]["seed"] == second["session"]["seed"]
     assert [r["nuisance"] for r in first["runs"]] == [r["nuisance"] for r in second["runs"]]
@@ -96,7 +107,7 @@ def test_a_lock_of_another_protocol_hash_is_refused_at_load(protocol_dir):
     _lock(protocol_dir, ci_boundary="a20_r1_v7_5")
     edit_yaml(protocol_dir / "studies" / "ci_jump.yaml", lambda d: d.update(seed=9999))
     with pytest.raises(ProtocolError) as info:
-        protocol.load(PROFILE, protocol_dir)
+        _load(protocol_dir)
     assert info.value.file.endswith("stage2.lock")
     assert info.value.field == "selections.ci/ci_boundary.protocol_sha256"
     assert info.value.rule == "protocol re-frozen after the stage-2 lock"
@@ -105,7 +116,7 @@ def test_a_lock_of_another_protocol_hash_is_refused_at_load(protocol_dir):
 def test_a_lock_naming_an_unknown_condition_is_refused(protocol_dir):
     _lock(protocol_dir, ci_boundary="a99_v1")
     with pytest.raises(ProtocolError) as info:
-        protocol.load(PROFILE, protocol_dir)
+        _load(protocol_dir)
     assert (info.value.field, info.value.rule) == (
         "selections.ci/ci_boundary.chosen.condition", "unknown condition")
 
@@ -119,7 +130,7 @@ def test_a_bad_source_names_the_field(protocol_dir, source, rule):
     edit_yaml(protocol_dir / "studies" / f"{STUDY}.yaml",
               lambda d: d["conditions"][1].update(located_from=source))
     with pytest.raises(ProtocolError) as info:
-        protocol.load(PROFILE, protocol_dir)
+        _load(protocol_dir)
     assert info.value.file.endswith(f"studies/{STUDY}.yaml")
     assert (info.value.field, info.value.rule) == ("conditions[1].located_from", rule)
 
@@ -129,7 +140,7 @@ def test_fixed_point_studies_take_no_located_condition(protocol_dir, study):
     edit_yaml(protocol_dir / "studies" / f"{study}.yaml", lambda d: d["conditions"].append(
         {"id": "located", "located_from": "ci_ladder"}))
     with pytest.raises(ProtocolError) as info:
-        protocol.load(PROFILE, protocol_dir)
+        _load(protocol_dir)
     assert info.value.field.endswith(".located_from")
     assert "has no located conditions" in info.value.rule
 
@@ -138,7 +149,7 @@ def test_a_located_condition_with_extra_fields_is_a_schema_error(protocol_dir):
     edit_yaml(protocol_dir / "studies" / f"{STUDY}.yaml",
               lambda d: d["conditions"][1].update(entry_speed_mps=9.0))
     with pytest.raises(ProtocolError) as info:
-        protocol.load(PROFILE, protocol_dir)
+        _load(protocol_dir)
     assert info.value.field.startswith("conditions[1]")
     assert info.value.rule.startswith("schema rule")
 
@@ -148,7 +159,7 @@ def test_a_selector_study_needs_every_stage1_terrain_classed(protocol_dir):
     edit_yaml(protocol_dir / "studies" / "ci_selector.yaml", lambda d: d["conditions"].append(
         {"id": "located", "located_from": "ci_boundary"}))
     with pytest.raises(ProtocolError) as info:
-        protocol.load(PROFILE, protocol_dir)
+        _load(protocol_dir)
     assert info.value.file.endswith("studies/ci_selector.yaml")
     assert info.value.field == "conditions[1].located_from"
     assert "'tabletop_25' (condition 'a25_r1_v7_5' of boundary study 'ci_boundary'" in \
@@ -160,7 +171,7 @@ def test_a_replay_needs_a_fixed_condition(protocol_dir):
         {"study": STUDY, "condition": "located_gap", "arms": ["dart"], "session": 1,
          "pair": 1}))
     with pytest.raises(ProtocolError) as info:
-        protocol.load(PROFILE, protocol_dir)
+        _load(protocol_dir)
     assert (info.value.field, info.value.rule) == ("replays[1].condition",
                                                   "a replay needs a fixed condition")
 

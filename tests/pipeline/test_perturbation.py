@@ -18,7 +18,7 @@ from pipeline.sessions import expand
 from sim.control.latch import decide
 from sim.spec import parse_run_spec
 
-from .conftest import REPO, edit_yaml
+from .conftest import REPO, TEST_PROTOCOL, edit_yaml, repository_protocol
 
 CAL, CLS, ANGLE = "ci_calibration", "ci_tabletop_r1", 20.0
 SPEEDS = (7.5, 8.5)
@@ -143,7 +143,7 @@ def test_invariance_grows_with_the_flip_free_box():
 def test_the_audited_selector_is_the_selector_arm_s():
     """Repository ci: the audit block's params equal ci_selector's DART-S arm, so a query
     decides as that arm's parsed spec does at the same latch."""
-    proto = protocol.load("ci", REPO / "protocol")
+    proto = protocol.load("ci", TEST_PROTOCOL)
     points = perturbation.audit_points(proto, CAL, _tables())
     spec = expand.session_spec(proto, "ci_selector", "a20_r1_v8", 1, {}, _tables())
     arm = next(r for r in spec["runs"] if r["meta"]["arm"] == "dart_s")
@@ -196,7 +196,7 @@ def test_malformed_audit_block_names_the_field(protocol_dir, change, field, rule
 def test_every_profile_audits_a_calibration_study():
     for name, studies in (("ci", [CAL]), ("default", ["calibration_tabletop"]),
                           ("full", ["calibration_tabletop", "calibration_full"])):
-        assert protocol.load(name, REPO / "protocol").perturbation_studies == studies
+        assert protocol.load(name, repository_protocol(name)).perturbation_studies == studies
 
 
 def test_full_grid_gives_the_paper_s_3465_queries():

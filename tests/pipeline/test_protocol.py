@@ -8,12 +8,12 @@ import pytest
 from pipeline import protocol
 from pipeline.protocol.errors import ProtocolError
 
-from .conftest import REPO, edit_yaml
+from .conftest import REPO, TEST_PROTOCOL, edit_yaml, repository_protocol
 
 
 @pytest.mark.parametrize("profile", ["ci", "default"])
 def test_repository_profiles_are_valid(profile):
-    proto = protocol.load(profile, REPO / "protocol")
+    proto = protocol.load(profile, repository_protocol(profile))
     assert len(proto.sha256) == 64
     assert set(proto.studies) == set(proto.profile_doc["studies"])
 
@@ -75,7 +75,7 @@ def test_unknown_study_in_profile(protocol_dir):
     edit_yaml(protocol_dir / "profiles" / "ci.yaml", lambda d: d["studies"].append("nope"))
     err = _refused(protocol_dir)
     assert err.file.endswith("profiles/ci.yaml")
-    index = len(protocol.load("ci", REPO / "protocol").profile_doc["studies"])
+    index = len(protocol.load("ci", TEST_PROTOCOL).profile_doc["studies"])
     assert (err.field, err.rule) == (f"studies[{index}]", "unknown study")
 
 
@@ -392,7 +392,7 @@ def test_terms_in_a_family_of_one_study_are_refused(protocol_dir):
 
 
 def test_cross_study_contrast_reaches_the_spec():
-    proto = protocol.load("ci", REPO / "protocol")
+    proto = protocol.load("ci", TEST_PROTOCOL)
     assert proto.cross_study_families == ["ci_cross_study"]
     (spec,) = proto.cross_study_contrasts("ci_cross_study")
     assert spec["family"] == "ci_cross_study" and spec["gates"] == proto.gate_sets["descriptive"]

@@ -5,7 +5,7 @@ import pytest
 from pipeline import protocol, replays
 from pipeline.protocol.errors import ProtocolError
 
-from .conftest import REPO, edit_yaml
+from .conftest import edit_yaml, repository_protocol
 
 
 def _with_replay(protocol_dir, **change):
@@ -23,7 +23,7 @@ def _with_replay(protocol_dir, **change):
 ])
 def test_repository_profiles_replay_dart_and_dart_s(profile, studies):
     """The default profile also draws the paper's boundary condition (issue 6 §4)."""
-    entries = replays.entries(protocol.load(profile, REPO / "protocol"))
+    entries = replays.entries(protocol.load(profile, repository_protocol(profile)))
     assert entries == [{"study": study, "condition": condition, "arms": ["dart", "dart_s"],
                         "session": 1, "pair": 1} for study, condition in studies.items()]
     assert [replays.path_of(e) for e in entries] == [

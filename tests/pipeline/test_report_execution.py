@@ -8,7 +8,7 @@ import pandas as pd
 from pipeline import protocol
 from pipeline.report.sections import claims, execution
 
-from .conftest import REPO
+from .conftest import TEST_PROTOCOL
 
 
 def _run(condition, arm, decision, reason="ok", margin=math.nan, action=None,
@@ -84,7 +84,7 @@ def test_gate_table_rows_keep_the_conditions_class_and_angle():
 
 
 def test_selector_execution_claim_is_descriptive_only_with_gated_runs():
-    proto = protocol.load("ci", REPO / "protocol")
+    proto = protocol.load("ci", TEST_PROTOCOL)
     claim = next(c for c in claims.paper_claims(proto) if c["id"] == "selector_execution")
     assert claim["summary"] == {"kind": "selector_execution"} and claim["contrasts"] == []
     empty = pd.DataFrame(columns=["study", "id"])

@@ -11,7 +11,7 @@ from pipeline.protocol.errors import ProtocolError
 from pipeline.report.render import figure_data, latex, markdown
 from pipeline.report.sections import claims, contrasts, static
 
-from .conftest import REPO, edit_yaml
+from .conftest import REPO, REPOSITORY_PROFILES, edit_yaml, repository_protocol
 
 DESCRIPTIVE_GATES = {"speed_match_tol_mps": None, "timebase": True, "loso": False,
                      "hard_limit_221_2": False, "complete_window": False}
@@ -222,8 +222,8 @@ def test_ladder_points_need_two_values_of_the_ladder_variable():
 
 
 def test_every_paper_claim_names_known_contrasts():
-    for name in protocol.available_profiles(REPO / "protocol"):
-        claims.check_references(protocol.load(name, REPO / "protocol"))
+    for name in REPOSITORY_PROFILES:
+        claims.check_references(protocol.load(name, repository_protocol(name)))
 
 
 def test_paper_claim_with_summary_and_contrasts_is_refused(protocol_dir):

@@ -12,12 +12,12 @@ from pipeline import protocol, tables
 from pipeline.protocol import freeze
 from pipeline.protocol.errors import ProtocolError
 
-from .conftest import REPO, edit_yaml
+from .conftest import TEST_PROTOCOL, edit_yaml
 
 
 @pytest.fixture(scope="module")
 def ci():
-    return protocol.load("ci", REPO / "protocol")
+    return protocol.load("ci", TEST_PROTOCOL)
 
 
 def test_data_from_another_protocol_is_refused(ci, tmp_path):

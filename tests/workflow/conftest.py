@@ -9,21 +9,32 @@ from pathlib import Path
 import pyarrow.parquet as pq
 import pytest
 
+from pipeline import layout, protocol
+
 REPO = Path(__file__).resolve().parents[2]
-COPIED = ("Snakefile", "workflow", "pipeline", "protocol", "sim", "analysis", "provenance")
+COPIED = ("Snakefile", "workflow", "pipeline", "protocol", "sim", "analysis", "provenance",
+          "tests/protocol", ".gitignore")
 SNAKEMAKE = [sys.executable, "-m", "snakemake"]
 CI = ["--workflow-profile", "workflow/profiles/default", "--cores", "2",
-      "--config", "protocol_profile=ci"]
+      "--config", "protocol_profile=ci", "protocol_dir=tests/protocol"]
+CI_PROTOCOL = "tests/protocol"
+"""The ci test protocol's directory, relative to a work dir."""
+
+
+def ci_protocol(workdir: Path) -> protocol.Protocol:
+    """The ci profile of ``workdir`` with the located conditions its stage-2 lock fixed."""
+    return protocol.load("ci", workdir / CI_PROTOCOL, stage2_lock=workdir / layout.STAGE2_LOCK)
 
 
 def make_workdir(target: Path) -> Path:
-    """Copy the workflow, packages and protocol (with its lock) into ``target``."""
+    """Copy the workflow, packages and protocols (with their locks) into ``target``; the
+    test protocol's links to the shared files of protocol/ stay links."""
     target.mkdir(parents=True, exist_ok=True)
     ignore = shutil.ignore_patterns("__pycache__", "*.pyc")
     for name in COPIED:
         source = REPO / name
         if source.is_dir():
-            shutil.copytree(source, target / name, ignore=ignore)
+            shutil.copytree(source, target / name, ignore=ignore, symlinks=True)
         else:
             shutil.copy2(source, target / name)
     return target
@@ -65,9 +76,22 @@ def read_tables(workdir: Path) -> dict[Path, object]:
     return {p: pq.read_table(workdir / p) for p in parquet_files(workdir)}
 
 
+def commit_all(workdir: Path) -> None:
+    """Make ``workdir`` a git checkout with everything committed, as a fresh clone is. The
+    commit's author, date and message are fixed, so two work dirs of the same files get
+    the same commit hash (and so the same provenance)."""
+    git = ["git", "-C", str(workdir), "-c", "user.name=test", "-c", "user.email=test@localhost"]
+    env = {**os.environ, "GIT_AUTHOR_DATE": "2026-01-01T00:00:00Z",
+           "GIT_COMMITTER_DATE": "2026-01-01T00:00:00Z"}
+    for args in (["init", "-q"], ["add", "-A"], ["commit", "-q", "-m", "fresh clone"]):
+        subprocess.run([*git, *args], check=True, capture_output=True, env=env)
+
+
 @pytest.fixture(scope="module")
 def ci_run(tmp_path_factory) -> Path:
-    """One complete `snakemake` run of the ci profile in a fresh copy (shared per module)."""
+    """One complete `snakemake` run of the ci profile in a fresh copy, committed to git
+    first like a fresh clone (shared per module)."""
     workdir = make_workdir(tmp_path_factory.mktemp("ci_run"))
+    commit_all(workdir)
     snakemake(workdir)
     return workdir

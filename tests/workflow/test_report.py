@@ -9,11 +9,11 @@ import pyarrow.parquet as pq
 import yaml
 
 import provenance
-from pipeline import calibration, layout, protocol, replays
+from pipeline import calibration, layout, replays
 from pipeline.report.render.figures import FIGURES
 from pipeline.report.sections import claims
 
-from .conftest import snakemake
+from .conftest import CI_PROTOCOL, ci_protocol, snakemake
 
 
 def _section(text: str, heading: str) -> str:
@@ -34,7 +34,7 @@ def _text(caption_html: str) -> str:
 def _contrast_ids(workdir):
     """Every prespecified contrast of the ci profile: of its studies and of its cross-study
     families."""
-    proto = protocol.load("ci", workdir / "protocol")
+    proto = ci_protocol(workdir)
     return [*(c["id"] for s in proto.studies for c in proto.contrasts(s)),
             *(c["id"] for f in proto.cross_study_families for c in proto.cross_study_contrasts(f))]
 
@@ -151,7 +151,7 @@ def test_every_contrast_appears_exactly_once(ci_run):
 
 
 def test_claims_table_has_one_row_per_paper_claim_with_a_verdict(ci_run):
-    paper = yaml.safe_load((ci_run / "protocol" / "paper.yaml").read_text())["claims"]
+    paper = yaml.safe_load((ci_run / CI_PROTOCOL / "paper.yaml").read_text())["claims"]
     section = _section((ci_run / layout.REPORT).read_text(), "Paper claims")
     lines = section.splitlines()
     header = next(line for line in lines if line.startswith("| claim |"))
@@ -193,7 +193,7 @@ def test_snakemake_report_has_replays_figures_and_tables_with_captions(ci_run, t
     assert all(_text(entry["caption"]) for entry in results.values())   # every one captioned
 
     # the replay strip: its own category and study subcategory, labels, the PNG, a caption
-    entry = replays.entries(protocol.load("ci", ci_run / "protocol"))[0]
+    entry = replays.entries(ci_protocol(ci_run))[0]
     path = replays.path_of(entry)
     assert categories["Replays"] == {"ci_selector": [path]}
     replay = results[path]
@@ -243,7 +243,7 @@ def test_snakemake_report_has_replays_figures_and_tables_with_captions(ci_run, t
 
 
 def test_replay_is_drawn_verified_and_in_the_report(ci_run):
-    proto = protocol.load("ci", ci_run / "protocol")
+    proto = ci_protocol(ci_run)
     entries = replays.entries(proto)
     assert [(e["study"], e["arms"]) for e in entries] == [("ci_selector", ["dart", "dart_s"])]
     path = ci_run / replays.path_of(entries[0])

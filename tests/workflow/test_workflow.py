@@ -13,7 +13,7 @@ import numpy as np
 import pyarrow.parquet as pq
 import pytest
 
-from pipeline import boundary, calibration, layout, protocol
+from pipeline import boundary, calibration, layout
 from pipeline import replays as replays_mod
 from pipeline.boundary import stage2
 from pipeline.calibration import gatetable
@@ -25,8 +25,11 @@ from sim.control.selector import audit_columns
 
 from .conftest import (
     CI,
+    CI_PROTOCOL,
     REPO,
     SNAKEMAKE,
+    ci_protocol,
+    commit_all,
     make_workdir,
     mtimes,
     parquet_files,
@@ -36,12 +39,12 @@ from .conftest import (
 
 
 def _ci_hash(workdir):
-    lock = json.loads((workdir / "protocol" / "prereg.lock").read_text())
+    lock = json.loads((workdir / CI_PROTOCOL / "prereg.lock").read_text())
     return lock["profiles"]["ci"]["protocol_sha256"]
 
 
 def _protocol(workdir):
-    return protocol.load("ci", workdir / "protocol")
+    return ci_protocol(workdir)
 
 
 def _sessions(workdir):
@@ -67,6 +70,18 @@ def test_ci_records_equal_the_reference(ci_run):
     assert sorted(ours) == sorted(reference)
     changed = sorted(k for k in reference if ours[k] != reference[k])
     assert not changed, f"records differ from the reference: {changed}"
+
+
+def test_a_run_leaves_the_checkout_clean(ci_run):
+    """Nothing a run writes lands in a tracked path (the stage-2 lock is in results/), so a
+    fresh clone stays clean and the provenance says so."""
+    status = subprocess.run(["git", "-C", str(ci_run), "status", "--porcelain",
+                             "--untracked-files=normal"], capture_output=True, text=True,
+                            check=True)
+    assert status.stdout == ""
+    assert (ci_run / layout.STAGE2_LOCK).is_file()
+    for path in parquet_files(ci_run):
+        assert read_provenance(ci_run / path)["code_version"]["git_dirty"] is False, path
 
 
 def test_outputs_exist_and_carry_the_frozen_hash(ci_run):
@@ -145,21 +160,21 @@ def test_boundary_scan_has_one_row_per_grid_point_and_is_locked(ci_run):
     if selection["chosen"] is None:
         assert selection["reason"].startswith(boundary.NO_BOUNDARY)
     runs = pq.read_table(ci_run / layout.STUDY_RUNS.format(study="ci_boundary")).to_pandas()
-    lock = json.loads((ci_run / "protocol" / stage2.LOCK_NAME).read_text())
+    lock = json.loads((ci_run / layout.STAGE2_LOCK).read_text())
     entry = lock["selections"]["ci/ci_boundary"]
     assert entry["stage1_sha256"] == prov["stage1_sha256"] == stage2.records_sha256(
         {"ci_boundary": runs})
     assert entry["protocol_sha256"] == _ci_hash(ci_run)
     assert (entry["chosen"], entry["reason"]) == (selection["chosen"], selection["reason"])
-    assert not (REPO / "protocol" / stage2.LOCK_NAME).exists(), "a test wrote the repo's lock"
+    assert not (REPO / "protocol" / "stage2.lock").exists(), "stage-2 lock in the protocol"
 
 
 def test_changed_stage1_record_is_refused_by_the_stage2_lock(ci_run, tmp_path):
     workdir = make_workdir(tmp_path / "relocated")
     shutil.copytree(ci_run / "results", workdir / "results")
-    shutil.copy2(ci_run / "protocol" / stage2.LOCK_NAME, workdir / "protocol")
     runs_path = workdir / layout.STUDY_RUNS.format(study="ci_boundary")
-    command = [sys.executable, "-m", "pipeline", "boundary", "--profile", "ci",
+    command = [sys.executable, "-m", "pipeline", "--protocol-dir", CI_PROTOCOL, "boundary",
+               "--profile", "ci",
                "--study", "ci_boundary", "--runs", str(runs_path), "--out",
                str(tmp_path / "boundary.parquet")]
     same = subprocess.run(command, cwd=workdir, capture_output=True, text=True)
@@ -167,12 +182,12 @@ def test_changed_stage1_record_is_refused_by_the_stage2_lock(ci_run, tmp_path):
     frame = pq.read_table(runs_path).to_pandas()
     frame.loc[0, "post_touchdown_ok"] = not frame.loc[0, "post_touchdown_ok"]
     write_table(frame, runs_path, read_provenance(runs_path))
-    lock_before = (workdir / "protocol" / stage2.LOCK_NAME).read_text()
+    lock_before = (workdir / layout.STAGE2_LOCK).read_text()
     done = subprocess.run(command, cwd=workdir, capture_output=True, text=True)
     assert done.returncode == 2
     assert "field 'selections.ci/ci_boundary.stage1_sha256'" in done.stderr
     assert "stage-1 result changed after the stage-2 lock" in done.stderr
-    assert (workdir / "protocol" / stage2.LOCK_NAME).read_text() == lock_before
+    assert (workdir / layout.STAGE2_LOCK).read_text() == lock_before
 
 
 def test_ladder_stage1_holds_the_per_speed_session_equal_effect(ci_run):
@@ -201,7 +216,7 @@ def test_stage2_runs_exactly_the_located_conditions_the_lock_resolved(ci_run):
     states = located.of_study(proto.located, "ci_stage2")
     assert set(states) == {"located_gap", "located_valley"}
     assert all(s.status != located.PENDING for s in states.values())
-    lock = json.loads((ci_run / "protocol" / stage2.LOCK_NAME).read_text())["selections"]
+    lock = json.loads((ci_run / layout.STAGE2_LOCK).read_text())["selections"]
     runs = pq.read_table(ci_run / layout.STUDY_RUNS.format(study="ci_stage2")).to_pandas()
     sessions = {p.name for p in (ci_run / "results" / "sessions" / "study=ci_stage2").iterdir()}
     resolved = {c for c, s in states.items() if s.status == located.RESOLVED}
@@ -227,9 +242,10 @@ def test_stage2_runs_exactly_the_located_conditions_the_lock_resolved(ci_run):
 def test_a_stage1_result_without_its_lock_entry_is_refused(ci_run, tmp_path):
     workdir = make_workdir(tmp_path / "unlocked")
     shutil.copytree(ci_run / "results", workdir / "results")
+    (workdir / layout.STAGE2_LOCK).unlink()
     done = snakemake(workdir, "--dry-run", check=False)
     assert done.returncode != 0
-    assert "protocol/stage2.lock has no entry 'ci/ci_boundary'" in done.stderr + done.stdout
+    assert "results/stage2.lock has no entry 'ci/ci_boundary'" in done.stderr + done.stdout
     assert "delete it to redo the selection and lock" in done.stderr + done.stdout
 
 
@@ -304,7 +320,6 @@ def test_decisions_have_one_row_per_selector_request(ci_run):
 def test_changed_calibration_table_reruns_only_the_selector_study_and_audit(ci_run, tmp_path):
     workdir = make_workdir(tmp_path / "recalibrated")
     shutil.copytree(ci_run / "results", workdir / "results")
-    shutil.copy2(ci_run / "protocol" / stage2.LOCK_NAME, workdir / "protocol")
     path = workdir / layout.CALIBRATION_TABLE.format(study="ci_calibration", table="calmap")
     frame = pq.read_table(path).to_pandas()
     frame["d_theta0_rad"] += 0.01
@@ -368,6 +383,7 @@ def test_removed_session_is_redone_alone(ci_run):
 
 def test_two_clean_runs_give_identical_tables(ci_run, tmp_path):
     other = make_workdir(tmp_path / "second")
+    commit_all(other)
     snakemake(other)
     first, second = read_tables(ci_run), read_tables(other)
     assert first.keys() == second.keys()
@@ -401,7 +417,7 @@ def test_killed_run_resumes_with_only_unfinished_sessions(ci_run, tmp_path, sig)
 
 def test_protocol_edited_after_freeze_is_refused(tmp_path):
     workdir = make_workdir(tmp_path / "edited")
-    path = workdir / "protocol" / "studies" / "ci_static.yaml"
+    path = workdir / CI_PROTOCOL / "studies" / "ci_static.yaml"
     path.write_text(path.read_text().replace("timeout_s: 1.5", "timeout_s: 2.5"))
     done = snakemake(workdir, "-n", check=False)
     output = done.stdout + done.stderr
@@ -413,7 +429,7 @@ def test_protocol_edited_after_freeze_is_refused(tmp_path):
 
 def test_comment_only_edit_is_accepted(tmp_path):
     workdir = make_workdir(tmp_path / "comment")
-    path = workdir / "protocol" / "studies" / "ci_static.yaml"
+    path = workdir / CI_PROTOCOL / "studies" / "ci_static.yaml"
     path.write_text("# reviewed, no change\n" + path.read_text())
     assert "protocol refused" not in snakemake(workdir, "-n").stderr
 
@@ -431,10 +447,15 @@ def test_lint_leaves_only_documented_lints(tmp_path):
 def test_refreeze_reruns_everything_and_is_reported_as_deviation(ci_run, tmp_path):
     workdir = make_workdir(tmp_path / "refrozen")
     shutil.copytree(ci_run / "results", workdir / "results")
-    path = workdir / "protocol" / "studies" / "ci_jump.yaml"
+    path = workdir / CI_PROTOCOL / "studies" / "ci_jump.yaml"
     path.write_text(path.read_text().replace("seed: 9002", "seed: 9003"))
-    subprocess.run([sys.executable, "-m", "pipeline", "freeze", "--reason", "new jump seed"],
+    subprocess.run([sys.executable, "-m", "pipeline", "--protocol-dir", CI_PROTOCOL, "freeze",
+                    "--reason", "new jump seed"],
                    cwd=workdir, check=True, capture_output=True)
+    refused = snakemake(workdir, "-n", check=False)
+    assert refused.returncode != 0
+    assert "protocol re-frozen after the stage-2 lock" in refused.stdout + refused.stderr
+    (workdir / layout.STAGE2_LOCK).unlink()   # the re-freeze reruns stage 1 (a deviation)
     before = mtimes(workdir)
     snakemake(workdir)
     after = mtimes(workdir)

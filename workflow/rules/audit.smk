@@ -16,6 +16,7 @@ rule perturbation_audit:
     params:
         python=PYTHON,
         profile=PROFILE,
+        protocol_dir=PROTOCOL_DIR,
     log:
         log_file("perturbation", "{study}"),
     wildcard_constraints:
@@ -25,7 +26,8 @@ rule perturbation_audit:
         mem_mb=2000,
         runtime=10,
     shell:
-        "{params.python} -m pipeline perturbation --profile {params.profile}"
+        "{params.python} -m pipeline --protocol-dir {params.protocol_dir}"
+        " perturbation --profile {params.profile}"
         " --study {wildcards.study} --out {output} > {log} 2>&1"
 
 
@@ -40,6 +42,7 @@ rule branch_fidelity:
     params:
         python=PYTHON,
         profile=PROFILE,
+        protocol_dir=PROTOCOL_DIR,
     log:
         log_file("branch_fidelity", "{study}"),
     wildcard_constraints:
@@ -49,5 +52,6 @@ rule branch_fidelity:
         mem_mb=2000,
         runtime=10,
     shell:
-        "{params.python} -m pipeline branch-fidelity --profile {params.profile}"
+        "{params.python} -m pipeline --protocol-dir {params.protocol_dir}"
+        " branch-fidelity --profile {params.profile}"
         " --study {wildcards.study} --out {output} > {log} 2>&1"

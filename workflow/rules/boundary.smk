@@ -20,6 +20,7 @@ rule boundary_select:
     params:
         python=PYTHON,
         profile=PROFILE,
+        protocol_dir=PROTOCOL_DIR,
     log:
         log_file("boundary", "{study}"),
     wildcard_constraints:
@@ -29,5 +30,6 @@ rule boundary_select:
         mem_mb=1000,
         runtime=5,
     shell:
-        "{params.python} -m pipeline boundary --profile {params.profile}"
+        "{params.python} -m pipeline --protocol-dir {params.protocol_dir}"
+        " boundary --profile {params.profile}"
         " --study {wildcards.study} --runs {input.runs} --out {output} > {log} 2>&1"

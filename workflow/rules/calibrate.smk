@@ -16,6 +16,7 @@ rule calibration_tables:
     params:
         python=PYTHON,
         profile=PROFILE,
+        protocol_dir=PROTOCOL_DIR,
         outputs=lambda wildcards, output: " ".join(
             f"--{table} {getattr(output, table)}" for table in calibration.TABLES),
     log:
@@ -27,7 +28,8 @@ rule calibration_tables:
         mem_mb=2000,
         runtime=10,
     shell:
-        "{params.python} -m pipeline calibrate --profile {params.profile}"
+        "{params.python} -m pipeline --protocol-dir {params.protocol_dir}"
+        " calibrate --profile {params.profile}"
         " --study {wildcards.study} --runs {input.runs} {params.outputs} > {log} 2>&1"
 
 
@@ -41,6 +43,7 @@ rule gate_table:
     params:
         python=PYTHON,
         profile=PROFILE,
+        protocol_dir=PROTOCOL_DIR,
     log:
         log_file("gatetable", "{study}"),
     wildcard_constraints:
@@ -50,5 +53,6 @@ rule gate_table:
         mem_mb=1000,
         runtime=5,
     shell:
-        "{params.python} -m pipeline gatetable --profile {params.profile}"
+        "{params.python} -m pipeline --protocol-dir {params.protocol_dir}"
+        " gatetable --profile {params.profile}"
         " --study {wildcards.study} --runs {input.runs} --out {output} > {log} 2>&1"

@@ -9,14 +9,10 @@ from pathlib import Path
 from snakemake.exceptions import WorkflowError
 
 import provenance
-
 from pipeline import calibration, layout, replays
-
-from pipeline.sessions import embedding
-
 from pipeline.calibration import gatetable
-
 from pipeline.protocol import located
+from pipeline.sessions import embedding
 
 # Jobs run with the Python of the environment running Snakemake (the venv of `make run`),
 # named by its prefix so that `snakemake`, `python -m snakemake` and `.venv/bin/python3`
@@ -24,6 +20,7 @@ from pipeline.protocol import located
 _PREFIX_PYTHON = Path(sys.prefix) / "bin" / "python"
 PYTHON = shlex.quote(str(_PREFIX_PYTHON if _PREFIX_PYTHON.exists() else sys.executable))
 PROFILE = config["protocol_profile"]
+PROTOCOL_DIR = config["protocol_dir"]
 CHECK = layout.CHECK.format(profile=PROFILE)
 ID_PATTERN = "[a-z][a-z0-9_]*"
 
@@ -68,7 +65,7 @@ def family_runs(wildcards):
 
 def pending_sources():
     """The boundary studies whose stage-1 pick a located condition still waits for (no
-    entry in protocol/stage2.lock). While there are any, this invocation builds stage 1
+    entry in the stage-2 lock, results/stage2.lock). While there are any, this invocation builds stage 1
     only (``rule all``); the next one, reading the lock, builds stage 2 and the rest. A
     stage-1 table of the current freeze without its lock entry is refused: rebuilding it
     would not re-lock it, since it is up to date."""
@@ -79,7 +76,7 @@ def pending_sources():
         if table.is_file() and \
                 provenance.read_provenance(table).get("protocol_sha256") == PROTOCOL.sha256:
             raise WorkflowError(
-                f"protocol/stage2.lock has no entry '{located.lock_key(PROFILE, source)}', "
+                f"{layout.STAGE2_LOCK} has no entry '{located.lock_key(PROFILE, source)}', "
                 f"but {table} of this freeze exists; delete it to redo the selection and "
                 "lock (or restore the lock)")
     return sources
@@ -168,7 +165,7 @@ def report_table_labels(wildcards):
 def report_figure_labels(wildcards):
     """Report labels of one figure: its name and the paper figure it reproduces
     (pipeline/report/render/figures.py)."""
-    from pipeline.report.render.figures import FIGURES# matplotlib: only --report pays
+    from pipeline.report.render.figures import FIGURES  # matplotlib: only --report pays
 
     paper = next((s.paper for s in FIGURES if s.name == wildcards.name), "-")
     return {"figure": wildcards.name, "paper": paper}

@@ -12,6 +12,7 @@ rule decisions:
     params:
         python=PYTHON,
         profile=PROFILE,
+        protocol_dir=PROTOCOL_DIR,
     log:
         log_file("decisions", "{study}"),
     wildcard_constraints:
@@ -21,5 +22,6 @@ rule decisions:
         mem_mb=2000,
         runtime=10,
     shell:
-        "{params.python} -m pipeline decisions --profile {params.profile}"
+        "{params.python} -m pipeline --protocol-dir {params.protocol_dir}"
+        " decisions --profile {params.profile}"
         " --study {wildcards.study} --runs {input.runs} --out {output} > {log} 2>&1"

@@ -13,6 +13,7 @@ rule effects:
     params:
         python=PYTHON,
         profile=PROFILE,
+        protocol_dir=PROTOCOL_DIR,
     log:
         log_file("effects", "{study}"),
     threads: 1
@@ -20,7 +21,8 @@ rule effects:
         mem_mb=2000,
         runtime=10,
     shell:
-        "{params.python} -m pipeline effects --profile {params.profile} --study {wildcards.study}"
+        "{params.python} -m pipeline --protocol-dir {params.protocol_dir}"
+        " effects --profile {params.profile} --study {wildcards.study}"
         " --runs {input.runs} --out {output} > {log} 2>&1"
 
 
@@ -34,6 +36,7 @@ rule cross_study_effects:
     params:
         python=PYTHON,
         profile=PROFILE,
+        protocol_dir=PROTOCOL_DIR,
     log:
         log_file("cross_study_effects", "{family}"),
     wildcard_constraints:
@@ -43,5 +46,6 @@ rule cross_study_effects:
         mem_mb=2000,
         runtime=10,
     shell:
-        "{params.python} -m pipeline cross-effects --profile {params.profile}"
+        "{params.python} -m pipeline --protocol-dir {params.protocol_dir}"
+        " cross-effects --profile {params.profile}"
         " --family {wildcards.family} --runs {input.runs} --out {output} > {log} 2>&1"

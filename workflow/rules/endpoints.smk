@@ -12,6 +12,7 @@ rule run_table:
     params:
         python=PYTHON,
         profile=PROFILE,
+        protocol_dir=PROTOCOL_DIR,
     log:
         log_file("runs", "{study}"),
     threads: 1
@@ -19,5 +20,6 @@ rule run_table:
         mem_mb=2000,
         runtime=10,
     shell:
-        "{params.python} -m pipeline runs --profile {params.profile} --study {wildcards.study}"
+        "{params.python} -m pipeline --protocol-dir {params.protocol_dir}"
+        " runs --profile {params.profile} --study {wildcards.study}"
         " --out {output} > {log} 2>&1"

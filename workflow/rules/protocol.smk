@@ -13,12 +13,12 @@ intermediate file is not regenerated while its downstream outputs look up to dat
 
 from snakemake.exceptions import WorkflowError
 
-from pipeline.protocol import design, freeze
 from pipeline import protocol as protocol_loader
+from pipeline.protocol import design, freeze
 from pipeline.protocol.errors import ProtocolError
 
 try:
-    PROTOCOL = protocol_loader.load(PROFILE)
+    PROTOCOL = protocol_loader.load(PROFILE, PROTOCOL_DIR, stage2_lock=layout.STAGE2_LOCK)
     freeze.verify(PROTOCOL)
     design.check(PROTOCOL)
 except ProtocolError as exc:

@@ -23,6 +23,7 @@ rule replay:
     params:
         python=PYTHON,
         profile=PROFILE,
+        protocol_dir=PROTOCOL_DIR,
     log:
         log_file("replay", "{study}/{condition}_s{session}_p{pair}"),
     wildcard_constraints:
@@ -35,7 +36,8 @@ rule replay:
         mem_mb=1000,
         runtime=10,
     shell:
-        "{params.python} -m pipeline replay --profile {params.profile}"
+        "{params.python} -m pipeline --protocol-dir {params.protocol_dir}"
+        " replay --profile {params.profile}"
         " --study {wildcards.study} --condition {wildcards.condition}"
         " --session {wildcards.session} --pair {wildcards.pair} --spec {input.spec}"
         " --runs {input.runs} --out {output} > {log} 2>&1"

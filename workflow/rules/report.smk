@@ -40,6 +40,7 @@ rule report:
     params:
         python=PYTHON,
         profile=PROFILE,
+        protocol_dir=PROTOCOL_DIR,
         out=lambda wildcards, output: Path(output.md).parent,
     log:
         log_file("report", PROFILE),
@@ -49,5 +50,6 @@ rule report:
         mem_mb=2000,
         runtime=10,
     shell:
-        "{params.python} -m pipeline report --profile {params.profile} --out {params.out}"
+        "{params.python} -m pipeline --protocol-dir {params.protocol_dir}"
+        " report --profile {params.profile} --out {params.out}"
         " > {log} 2>&1"

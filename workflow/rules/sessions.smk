@@ -18,6 +18,7 @@ rule session_spec:
     params:
         python=PYTHON,
         profile=PROFILE,
+        protocol_dir=PROTOCOL_DIR,
     log:
         session_log("spec"),
     threads: 1
@@ -25,7 +26,8 @@ rule session_spec:
         mem_mb=500,
         runtime=2,
     shell:
-        "{params.python} -m pipeline spec --profile {params.profile} --study {wildcards.study}"
+        "{params.python} -m pipeline --protocol-dir {params.protocol_dir}"
+        " spec --profile {params.profile} --study {wildcards.study}"
         " --condition {wildcards.condition} --session {wildcards.session}"
         " --out {output} > {log} 2>&1"
 

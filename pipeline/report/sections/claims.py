@@ -56,9 +56,11 @@ def paper_claims(protocol) -> list[dict]:
 
 
 def check_references(protocol) -> None:
-    """Refuse a claim naming a contrast id that no claim family under protocol/claims has
-    (a typo would otherwise read as "not run in this profile")."""
-    root = Path(protocol.root)
+    """Refuse a claim naming a contrast id that no claim family beside ``paper.yaml`` has
+    (under ``claims/`` of the directory the file really lives in: the test protocol links
+    protocol/'s shared files), since a typo would otherwise read as "not run in this
+    profile"."""
+    root = Path(protocol.path(PAPER_FILE)).resolve().parent
     known = {c["id"]: c for path in sorted((root / "claims").glob("*.yaml"))
              for c in protocol_loader.parse_file(root, f"claims/{path.name}")["contrasts"]}
     for i, claim in enumerate(paper_claims(protocol)):

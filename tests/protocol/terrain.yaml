@@ -1,0 +1,1 @@
+../../protocol/terrain.yaml

@@ -1,0 +1,1 @@
+../../protocol/vehicle.yaml
