@@ -1,10 +1,11 @@
-"""One run: the 100 Hz control loop over 1 ms physics (SPEC §3; paper Sec. III-A, III-C).
+"""One run: the 100 Hz control loop over 1 ms physics (paper Sec. III-A, III-C;
+docs/platform.md, run phases).
 
 Phases: P0 ground approach, P1 airborne, P2 landing window, STOP refusal standstill.
 
 - The car starts ``runup_m`` before the fillet (plus the pair-level start offset), at
   static ride height and already rolling at the commanded target speed; the proportional
-  speed law then holds that target (SPEC §3: 9–19.5 m/s).
+  speed law then holds that target (9–19.5 m/s, paper Sec. IV).
 - Decision latch: once the COM is within d_latch = max(v t_act, v²/(2 a_brake,stop) +
   d_margin) of the lip (on flat: at t = 0) the speed gate (if on) decides and
   ``sim.control.latch.choose_ground_action`` picks the ground action, once.

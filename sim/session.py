@@ -1,7 +1,9 @@
-"""A session: one PyBullet DIRECT connection running many runs (SPEC §7).
+"""A session: one PyBullet DIRECT connection running many runs (one fresh process per
+session; docs/protocol.md, seeds and nuisance).
 
 ``resetSimulation`` rebuilds the world between runs, so every run starts from the same
-state (bit-identical across resets, connections and processes, SPEC §1).  Session-level
+state (bit-identical across resets, connections and processes; docs/platform.md,
+determinism).  Session-level
 nuisance (``session.nuisance``) fills the keys a run's own ``nuisance`` leaves out; the
 pipeline draws the values, sim only applies and records them.
 """

@@ -118,7 +118,7 @@ def _terrain(t: Mapping) -> Terrain:
         if t.get(key) is not None:
             mesh[key] = _num(t[key], f"terrain.{key}", lo=0.0, lo_open=True)
     if mesh["facet_deg"] > 0.5:
-        raise ValueError("terrain.facet_deg: must be <= 0.5 (SPEC §1)")
+        raise ValueError("terrain.facet_deg: must be <= 0.5 (facets of 0.25-0.5 deg)")
     if profile == "flat":
         return build_terrain(t, mesh)
     _num(t.get("angle_deg"), "terrain.angle_deg", lo=0.0, hi=60.0, lo_open=True)
@@ -137,7 +137,7 @@ def _terrain(t: Mapping) -> Terrain:
                 raise ValueError(f"terrain.{key}: must be null on a tabletop")
     if face_rise_m(t) <= 0.0:
         raise ValueError("terrain.rise_m: R_f (1 - cos a) (+ lip rise) >= rise_m; "
-                         "the profile has no straight face (SPEC §1a)")
+                         "the profile has no straight face")
     wb = t.get("washboard")
     if wb is not None:
         wb = _mapping(wb, "terrain.washboard")

@@ -1,4 +1,5 @@
-"""Ramp profiles (SPEC §2; paper Sec. IV and Fig. 2b) as (x, z) polylines and meshes.
+"""Ramp profiles (paper Sec. IV and Fig. 2b; docs/platform.md, terrain) as (x, z) polylines
+and meshes.
 
 The ground, the gap floor and the flat landing are one plane at z = 0 (θ_surf = 0).  A
 ramp is a static concave triangle mesh extruded across y from its (x, z) profile:
@@ -9,8 +10,9 @@ ramp is a static concave triangle mesh extruded across y from its (x, z) profile
   length s, so it leaves at α − s/R;
 - washboard: sinusoidal bumps ending at the fillet start (roughness flag true).
 
-Arcs are cut into facets of at most ``facet_deg`` (SPEC §1: 0.25–0.5°).  The landing zone
-starts ``gap_m`` beyond the back face; it is recorded, the surface there is the plane.
+Arcs are cut into facets of at most ``facet_deg`` (0.25–0.5°, docs/platform.md, terrain).
+The landing zone starts ``gap_m`` beyond the back face; it is recorded, the surface there is
+the plane.
 """
 
 from __future__ import annotations
@@ -222,7 +224,8 @@ def build_terrain(t: Mapping, mesh: Mapping) -> Terrain:
 
 
 def face_rise_m(t: Mapping) -> float:
-    """Rise left for the straight face after fillet and lip; must be > 0 (SPEC §1a)."""
+    """Rise left for the straight face after fillet and lip; must be > 0: a profile with
+    R_f (1 − cos α) ≥ rise has no straight face and is rejected (docs/platform.md, terrain)."""
     alpha = math.radians(t["angle_deg"])
     left = t["rise_m"] - t["fillet_radius_m"] * (1.0 - math.cos(alpha))
     if t["profile"] == "kicker":

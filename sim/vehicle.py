@@ -1,11 +1,11 @@
 """The DART-S vehicle: parameters from protocol/vehicle.yaml and the URDF built from them.
 
-Quantities and sources (SPEC §1, §1a; paper Sec. IV): 1383 kg, whole-vehicle pitch
-inertia 2043 kg·m², four independently driven wheels (I_w 1.2 kg·m², r 0.36 m), and a
-per-corner series-hydraulic element whose reference length is L0 (1 + u ρ).  At the wheel
-the element moves the spring's free position by w(u) = ρ L0 (m_r u + p u²), the motion
-ratio plus progressive term of SPEC §1a that meets the paper's static authority
-(+8.3 / −6.3 cm).
+Quantities and sources (paper Sec. IV, Table I; docs/platform.md, vehicle): 1383 kg,
+whole-vehicle pitch inertia 2043 kg·m², four independently driven wheels (I_w 1.2 kg·m², r
+0.36 m), and a per-corner series-hydraulic element whose reference length is L0 (1 + u ρ).
+At the wheel the element moves the spring's free position by w(u) = ρ L0 (m_r u + p u²), the
+motion ratio (≈ 1.46) plus a progressive term, calibrated so that the static preset meets
+the paper's static authority (+8.3 / −6.3 cm, Table I).
 
 Frames: x forward, y left, z up.  The URDF base is the chassis with its inertial origin at
 the link origin, so the base pose is the chassis COM.  Per corner a prismatic joint
@@ -212,14 +212,17 @@ class Vehicle:
                      for load in self.corner_sprung_loads())
 
     def urdf(self) -> str:
-        """URDF text generated from the parameters (SPEC §1 layout)."""
+        """URDF text generated from the parameters: chassis base with its inertial origin at the
+        base origin; per corner a prismatic joint (axis 0 0 −1) to a hub and a continuous joint
+        (axis 0 1 0) to the wheel (docs/platform.md, vehicle)."""
         return _urdf_text(self)
 
 
 def load_vehicle(overrides: Mapping | None = None, mass_offset_kg: float = 0.0) -> Vehicle:
     """Vehicle from protocol/vehicle.yaml with ``overrides`` merged over it.
 
-    ``mass_offset_kg`` is the session-level nuisance (SPEC §7): it is added to the chassis
+    ``mass_offset_kg`` is a session-level nuisance, drawn once per session (docs/protocol.md,
+    seeds and nuisance): it is added to the chassis
     with its inertia scaled in proportion, like ``mass.scale`` (the ±20 % variant).
     """
     n = merge_overrides(load_protocol_vehicle(), overrides or {}, "vehicle")

@@ -1,13 +1,13 @@
-"""One PyBullet world: ground, ramp mesh and vehicle in a given connection (SPEC §1).
+"""One PyBullet world: ground, ramp mesh and vehicle in a given connection (docs/platform.md).
 
-Settings measured to be required (SPEC §1): manual 1 ms ``stepSimulation`` (10 sub-steps
-per 10 ms control step), the spring-damper force recomputed every sub-step and applied by
-TORQUE_CONTROL on the prismatic joint, zero link damping, ``maxJointVelocity`` 1000, the
-default velocity motors disabled (VELOCITY_CONTROL, force 0), sphere wheels, friction 1
-with rolling/spinning friction and restitution 0, and a wheel counted as touching only at
-contact distance ≤ 0 or normal force > 0.  Contact ERP is lowered to 0.01 (our choice,
-measured: time-step convergence of the takeoff state) and the bump stop is damped (sim.vehicle;
-measured: roll symmetry after hard landings).
+Settings measured to be required (docs/platform.md, physics): manual 1 ms ``stepSimulation``
+(10 sub-steps per 10 ms control step), the spring-damper force recomputed every sub-step and
+applied by TORQUE_CONTROL on the prismatic joint, zero link damping, ``maxJointVelocity``
+1000, the default velocity motors disabled (VELOCITY_CONTROL, force 0), sphere wheels,
+friction 1 with rolling/spinning friction and restitution 0, and a wheel counted as touching
+only at contact distance ≤ 0 or normal force > 0.  Contact ERP is lowered to 0.01 (our
+choice, measured: time-step convergence of the takeoff state) and the bump stop is damped
+(sim.vehicle; measured: roll symmetry after hard landings).
 
 The declared physics options (protocol/vehicle.yaml ``physics:``, sim.physics) act every
 sub-step: the motor envelope clips each wheel torque at the current spin, the spin-down
@@ -49,9 +49,9 @@ class State:
     tyre_deflection: tuple[float, ...]   # radial tyre deflection δ per wheel (m; 0 if rigid)
     wheel_speed: tuple[float, ...]   # wheel spin relative to the hub (rad/s, + rolls forward)
     wheel_pos: tuple[tuple[float, float, float], ...]
-    vz_massavg: float            # Σ m_i v_z,i / Σ m_i over all links (SPEC §3)
+    vz_massavg: float            # Σ m_i v_z,i / Σ m_i over all links (mass-aggregated)
     aero_dvz: float              # ∫ F_z,aero dt / Σ m_i since placing (m/s; 0 without aero)
-    contact: tuple[bool, ...]    # per wheel, by the SPEC §1 rule
+    contact: tuple[bool, ...]    # per wheel: contact distance ≤ 0 or normal force > 0
     contact_body: bool           # chassis box touching
 
     @property
@@ -72,7 +72,8 @@ class State:
 class World:
     """Builds one run's world in connection ``client`` and advances it.
 
-    ``friction_scale`` and ``damper_scale`` are session-level nuisance (SPEC §7): they
+    ``friction_scale`` and ``damper_scale`` are session-level nuisance (drawn once per
+    session; docs/protocol.md, seeds and nuisance): they
     scale the wheel friction and the damper rate.  ``gravity`` is configurable so the
     momentum-exchange test can fly the car in zero g.
     """
@@ -166,7 +167,8 @@ class World:
         Element force per corner (N, + extends): F = k (q_free + w(u) − q) − c q̇ + stop(q),
         with w(u) the element's wheel-side offset (``Vehicle.wheel_offset``) and
         stop(q) = c_stop · pen² over the last ``stop_zone`` of travel at either end
-        (SPEC §1a); the bump stop also damps, − d_stop (pen / zone) q̇ (our choice).
+        (progressive stops, docs/platform.md, vehicle); the bump stop also damps,
+        − d_stop (pen / zone) q̇ (our choice).
         Wheel torque per sub-step: the command clipped to the motor envelope at the current
         spin (``physics.motor``) plus the spin-down drag (``physics.wheel_drag``).
         """
@@ -277,7 +279,8 @@ class World:
         self.aero_dvz += fw[2] * self.dt / self.total_mass
 
     def state(self) -> State:
-        """Read the state after the last step (SPEC §3 quantities)."""
+        """Read the state after the last step: COM pose and velocity, body rates, strokes, wheel
+        spins, contacts and the mass-aggregated vertical velocity (docs/platform.md, run)."""
         cid, body = self.client, self.body
         pos, orn = pb.getBasePositionAndOrientation(body, physicsClientId=cid)
         vel, ang = pb.getBaseVelocity(body, physicsClientId=cid)

@@ -1,4 +1,5 @@
-"""P0 approach: proportional speed law on wheel torque and braking profiles (SPEC §3, §4).
+"""P0 approach: proportional speed law on wheel torque and braking profiles (paper Sec. III-C, IV;
+docs/platform.md, run phases and controllers).
 
 The law acts on the horizontal forward COM speed v (m/s).  Cruise: per-wheel torque
 τ = sat(K_v (v_target − v), ±τ_drive) with the 350 N·m plateau (paper Sec. IV).  A braking
@@ -55,8 +56,9 @@ class SpeedController:
 
 
 def distribute(tau_mean: float, split_front: float | None, bound: float) -> list[float]:
-    """Per-wheel torques fl fr rl rr from the mean: front wheels get 2 f τ, rear 2 (1 − f) τ,
-    each clipped to ±``bound`` (torque bias, SPEC §4; ``None`` is an even split)."""
+    """Per-wheel torques fl fr rl rr from the mean: front wheels get 2 f τ, rear 2 (1 − f)
+    τ, each clipped to ±``bound`` (torque bias: the paper's same-hardware fore/aft split,
+    Table I; ``None`` is an even split)."""
     if split_front is None:
         tau = max(-bound, min(bound, tau_mean))
         return [tau, tau, tau, tau]

@@ -1,4 +1,5 @@
-"""Per-profile baseline prediction table: the natural takeoff state (SPEC §4 speed gate, §5).
+"""Per-profile baseline prediction table: the natural takeoff state (for the
+DART speed gate and the reachability audit; docs/selector.md, baseline prediction table).
 
 At the decision latch DART-S needs the *natural* takeoff state x̂₀ (neutral ground action)
 of the condition ahead: pitch θ₀ (rad), pitch rate ω₀ (rad/s), per-wheel spins Ω_i

@@ -1,4 +1,5 @@
-"""CalMap: the calibrated action-induced takeoff-state shift (paper Sec. III B, SPEC §6).
+"""CalMap: the calibrated action-induced takeoff-state shift (paper Sec. III B;
+docs/selector.md, CalMap).
 
 CalMap(g, v, a_s) = (Δθ₀, Δω_θ0, ΔΩ̄): median paired action − neutral differences of the
 takeoff pitch (rad), pitch rate (rad/s) and mean wheel speed (rad/s) per calibration point,
@@ -43,7 +44,7 @@ _TIE = 1e-12
 class SupportScales:
     """Normalisation of the (angle, speed) query plane: one unit = ``angle_deg`` degrees or
     ``speed_mps`` m/s. Defaults: the 5° angle grid and 1 m/s, so the paper's timing radius
-    r_τ = 0.25 is ±0.25 m/s at a fixed angle (SPEC is silent on the scales)."""
+    r_τ = 0.25 is ±0.25 m/s at a fixed angle (the paper does not state the scales: our choice)."""
 
     angle_deg: float = 5.0
     speed_mps: float = 1.0
@@ -79,10 +80,12 @@ def paired_with_neutral(runs: pd.DataFrame, value_columns) -> pd.DataFrame:
 
 @dataclass(frozen=True)
 class CalMapParams:
-    """Query parameters (SPEC §6). ``radius``: support radius per action id in normalised
-    units (timing entries r_τ = 0.25, paper Sec. IV; the static radius 0.5 is our choice:
-    ±2.5° at a fixed speed); every action in the map must have one. ``power``: inverse-
-    distance exponent. ``mirror``: action served by negating another action's entry."""
+    """Query parameters: inverse-distance interpolation inside the class's support box and
+    within a radius of the nearest point, else unsupported (docs/selector.md, CalMap).
+    ``radius``: support radius per action id in normalised units (timing entries r_τ = 0.25,
+    paper Sec. IV; the static radius 0.5 is our choice: ±2.5° at a fixed speed); every
+    action in the map must have one. ``power``: inverse-distance exponent. ``mirror``:
+    action served by negating another action's entry."""
 
     scales: SupportScales = field(default_factory=SupportScales)
     radius: dict[str, float] = field(default_factory=lambda: {"static": 0.5, "timed": 0.25})
@@ -162,7 +165,7 @@ class CalMap:
 
     def query(self, profile_class: str, action: str, angle_deg: float,
               speed_mps: float) -> CalMapQuery:
-        """CalMap(g, v, a_s) at (angle_deg, speed_mps) for the class and action (SPEC §6)."""
+        """CalMap(g, v, a_s) at (angle_deg, speed_mps) for the class and action."""
         source = self.params.mirror.get(action, action)
         mirrored = source != action
         sign = -1.0 if mirrored else 1.0

@@ -1,4 +1,5 @@
-"""DART airborne law and spin guard (SPEC §4; paper Sec. III-D, inherited from DART).
+"""DART airborne law and spin guard (paper Sec. III-D, inherited from DART;
+docs/platform.md, controllers).
 
 Each 10 ms step in P1: T_rem from the ballistic prediction to the landing surface,
 ω_ref = (θ_surf − θ) / max(T_rem, t_min), per-wheel τ = sat(K (ω_ref − ω_θ), ±τ_max),

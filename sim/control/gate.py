@@ -1,4 +1,5 @@
-"""DART speed gate / no-go at the latch (SPEC §4; paper Sec. III-C, Table I).
+"""DART speed gate / no-go at the latch (paper Sec. III-C, Table I; docs/platform.md,
+controllers): pass, reshape the takeoff speed, or refuse (brake to a stop before the lip).
 
 The gate looks up the natural outcome at the measured entry speed in a per-profile
 baseline table passed in the run spec (``controller.params.gate_table``: rows of

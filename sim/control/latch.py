@@ -1,4 +1,5 @@
-"""The decision latch: the single seam where the ground action is chosen (SPEC §3, §4, §6).
+"""The decision latch: the single seam where the ground action is chosen (paper Sec.
+III-A, III-C; docs/platform.md, run phases; docs/selector.md, the selector in the run loop).
 
 ``choose_ground_action`` is called exactly once per run, at d_latch before the lip, with
 the latch state. The fixed actions ignore the state. ``selector`` is DART-S (paper
@@ -159,8 +160,9 @@ def decide(cfg: SelectorConfig, latch: LatchState) -> tuple[str, dict]:
 def realized_record(cfg: SelectorConfig, record: Mapping,
                     takeoff: MeasuredTakeoff | None) -> dict:
     """``realized_*`` audit columns (selector.audit_columns) of the measured takeoff state,
-    with the T and θ_surf of the decision record (the baseline estimate, SPEC §5); NaN
-    before liftoff or when the record has no baseline prediction."""
+    with the T and θ_surf of the decision record (T is the baseline flight-time estimate of
+    the local condition, as in the reachability audit); NaN before liftoff or when the
+    record has no baseline prediction."""
     t_flight, theta_surf = record["flight_time_s"], record["theta_surf_rad"]
     values = () if takeoff is None else (takeoff.pitch_rad, takeoff.pitch_rate_radps,
                                          *takeoff.wheel_speed_radps, t_flight, theta_surf)

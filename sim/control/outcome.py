@@ -1,4 +1,5 @@
-"""Outcome table: local paired preset+DART versus DART evidence (paper Sec. III C, SPEC §6).
+"""Outcome table: local paired preset+DART versus DART evidence (paper Sec. III C;
+docs/selector.md, outcome table).
 
 At each calibration point (profile class, angle, speed) and preset action, the table holds
 k/n of the post-touchdown criterion for the forced-preset+DART arm and for the DART arm
@@ -104,7 +105,8 @@ class OutcomeTable:
         ``runs``: calibration run rows with :data:`calmap.PAIR_KEYS`, ``action``
         (``neutral`` for the DART arm, the preset id for forced-preset+DART) and
         :data:`ENDPOINT`. A missing endpoint value raises: incomplete runs must arrive as
-        failures (SPEC §7), never as gaps.
+        failures (incomplete trajectories count as endpoint failures,
+        docs/statistics.md, endpoints), never as gaps.
         """
         params = params or OutcomeParams()
         paired = paired_with_neutral(runs, [ENDPOINT])

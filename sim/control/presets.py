@@ -1,4 +1,5 @@
-"""Ground actions: suspension presets and torque bias (SPEC §4; paper Sec. III-A, III-B).
+"""Ground actions: suspension presets and torque bias (paper Sec. III-A, III-B;
+docs/platform.md, controllers).
 
 A ground action a_s = (u, τ) is chosen once at the decision latch.  ``u`` is the
 four-corner element command (fl fr rl rr, each in [−1, 1]) commanded at the latch and

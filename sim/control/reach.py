@@ -1,8 +1,9 @@
 """Airborne pitch reachability: DART's exact-pair certificate and the interval audit.
 
-Model (SPEC §5, paper Sec. III A): the body pitch obeys θ̈ = α(t) with |α| ≤ a_θ, and the
-wheel momentum bounds the cumulative rate change, −B↓ ≤ ω(t) − ω₀ ≤ B↑ for every t in
-[0, T]. Pitch and pitch rate are positive nose-up; angles in rad, rates in rad/s.
+Model (paper Sec. III A; docs/platform.md, reachability): the body pitch obeys
+θ̈ = α(t) with |α| ≤ a_θ, and the wheel momentum bounds the cumulative rate change,
+−B↓ ≤ ω(t) − ω₀ ≤ B↑ for every t in [0, T]. Pitch and pitch rate are positive nose-up;
+angles in rad, rates in rad/s.
 
 - :func:`wheel_budgets` gives (B↑, B↓) from per-wheel spins.
 - :func:`exact_pair_certificate` is DART's null-then-correct closed form for the exact
@@ -39,14 +40,14 @@ THETA_HALF_DEFAULT = math.radians(35.0)
 OMEGA_HALF_DEFAULT = math.radians(25.0)
 """ω̄: pitch-rate half-width of the interval terminal set (paper Sec. IV), rad/s."""
 DT_DEFAULT = 0.01
-"""Cell length of the discretised model: the 10 ms control period (SPEC §5), s."""
+"""Cell length of the discretised model: the 10 ms control period, s."""
 EXCESS_TOL = 1e-9
 """Normalised terminal excess at or below which the LP counts as feasible (solver noise)."""
 
 
 @dataclass(frozen=True)
 class Budgets:
-    """Directional rate budgets from wheel momentum (SPEC §5), rad/s.
+    """Directional rate budgets from wheel momentum, rad/s.
 
     ``b_up`` bounds the nose-up rate change the wheels can still give (throttle headroom
     up to Ω_max), ``b_down`` the nose-down change (brake headroom down to Ω_min).
@@ -63,14 +64,16 @@ def wheel_budgets(
     omega_min: float = -125.7,
     omega_max: float = 125.7,
 ) -> Budgets:
-    """B↑ = Σ I_i [Ω_max − Ω_i]₊ / I_yy and B↓ = Σ I_i [Ω_i − Ω_min]₊ / I_yy (SPEC §5).
+    """B↑ = Σ I_i [Ω_max − Ω_i]₊ / I_yy and B↓ = Σ I_i [Ω_i − Ω_min]₊ / I_yy over the
+    certification envelope [Ω_min, Ω_max] (default ±125.7 rad/s, paper Sec. IV).
 
-    Sign convention (SPEC §4, DART law): Ω_i > 0 is forward roll; a throttle torque speeds
-    the wheels up and its reaction pitches the body nose-up, so ω − ω₀ = Σ I_i ΔΩ_i / I_yy.
-    A nose-up correction therefore spends throttle headroom Ω_max − Ω_i: forward wheel
-    speed lowers B↑ and raises B↓ (at +40 rad/s on all four wheels with the §1 platform,
-    B↑ ≈ 0.20 rad/s and B↓ ≈ 0.39 rad/s: nose-up is the tighter direction). A wheel already
-    beyond the envelope contributes zero, not a negative amount.
+    Sign convention (DART law, paper Sec. III-D): Ω_i > 0 is forward roll; a throttle
+    torque speeds the wheels up and its reaction pitches the body nose-up, so
+    ω − ω₀ = Σ I_i ΔΩ_i / I_yy. A nose-up correction therefore spends throttle headroom
+    Ω_max − Ω_i: forward wheel speed lowers B↑ and raises B↓ (at +40 rad/s on all four
+    wheels with the paper's platform, B↑ ≈ 0.20 rad/s and B↓ ≈ 0.39 rad/s: nose-up is the
+    tighter direction). A wheel already beyond the envelope contributes zero, not a
+    negative amount.
 
     ``wheel_inertia`` is a scalar (same for every wheel) or one value per wheel, kg·m²;
     ``pitch_inertia`` is I_yy, kg·m²; the envelope [omega_min, omega_max] is in rad/s.
@@ -92,7 +95,8 @@ def wheel_budgets(
 
 @dataclass(frozen=True)
 class ExactPairCertificate:
-    """Result of the null-then-correct certificate (SPEC §5 steps 1–3).
+    """Result of the null-then-correct certificate (steps 1–3 of
+    :func:`exact_pair_certificate`).
 
     ``reason``: ``ok``, ``rate_infeasible`` (ω₀ outside [−B↑, B↓]), ``time_infeasible``
     (t₁ > T) or ``residual_exceeds_envelope`` (|Δ| > D). Margins that step 1 or 2 did not
@@ -113,7 +117,7 @@ class ExactPairCertificate:
 
 def rest_to_rest_envelope(t_remaining: float, a_theta: float, budget: float) -> float:
     """D(T₁, a_θ, w): largest rest-to-rest pitch displacement in T₁ with |α| ≤ a_θ and
-    peak rate w (DART Theorem 3; SPEC §5 step 3), rad.
+    peak rate w (DART Theorem 3; step 3 of the certificate), rad.
 
     D = a T₁²/4 when w ≥ a T₁/2 (bang-bang triangle), else w (T₁ − w/a) (trapezoid).
     """
@@ -141,7 +145,8 @@ def exact_pair_certificate(
     T: float,
     theta_surf: float = 0.0,
 ) -> ExactPairCertificate:
-    """DART's null-then-correct closed form for the terminal pair (θ_surf, 0), SPEC §5.
+    """DART's null-then-correct closed form for the terminal pair (θ_surf, 0): sufficient,
+    an inner approximation (failure means uncertified, not unsafe).
 
     1. rate feasibility −B↑ ≤ ω₀ ≤ B↓ and t₁ = |ω₀|/a_θ ≤ T;
     2. after nulling θ₁ = θ₀ + ω₀ t₁/2, T₁ = T − t₁, B↑' = B↑ + ω₀, B↓' = B↓ − ω₀;
@@ -264,9 +269,10 @@ def interval_reachable(
     omega_half: float = OMEGA_HALF_DEFAULT,
     dt: float = DT_DEFAULT,
 ) -> IntervalResult:
-    """Interval audit F_int (SPEC §5): can some α_k, |α_k| ≤ a_θ, piecewise constant over
-    the N = ⌈T/dt⌉ cells of :func:`discretisation`, keep −B↓ ≤ ω_k − ω₀ ≤ B↑ at every cell
-    end and reach |θ(T) − θ_surf| ≤ θ̄, |ω(T)| ≤ ω̄?
+    """Interval audit F_int (paper Sec. III C; docs/platform.md, reachability): can some
+    α_k, |α_k| ≤ a_θ, piecewise constant over the N = ⌈T/dt⌉ cells of
+    :func:`discretisation`, keep −B↓ ≤ ω_k − ω₀ ≤ B↑ at every cell end and reach
+    |θ(T) − θ_surf| ≤ θ̄, |ω(T)| ≤ ω̄?
 
     Solved as one elastic LP (scipy.optimize.linprog, HiGHS) that minimises the normalised
     excess s (see :class:`IntervalResult`), so it always has a solution and reports a

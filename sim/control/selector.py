@@ -1,4 +1,5 @@
-"""DART-S selector at the decision latch (paper Sec. III C, SPEC §6), a pure function.
+"""DART-S selector at the decision latch (paper Sec. III C; docs/selector.md), a pure
+function.
 
 :func:`select` maps a :class:`SelectorRequest` (coarse inputs and the predicted natural
 takeoff state), the CalMap, the outcome table and :class:`SelectorParams` to a
@@ -71,10 +72,11 @@ WHEELS = ("fl", "fr", "rl", "rr")
 
 @dataclass(frozen=True)
 class TakeoffState:
-    """A takeoff state x₀ with what its audit needs (SPEC §3, §5): pitch ``theta0`` (rad),
-    pitch rate ``omega0`` (rad/s), per-wheel spins ``wheel_speeds`` (rad/s, ``WHEELS``,
-    forward roll positive), the flight time ``flight_time`` (s; the baseline estimate of
-    the local condition) and the landing-surface pitch ``theta_surf`` (rad)."""
+    """A takeoff state x₀ with what its audit needs (at the last ground contact;
+    docs/platform.md, run phases): pitch ``theta0`` (rad), pitch rate ``omega0`` (rad/s),
+    per-wheel spins ``wheel_speeds`` (rad/s, ``WHEELS``, forward roll positive), the flight
+    time ``flight_time`` (s; the baseline estimate of the local condition) and the
+    landing-surface pitch ``theta_surf`` (rad)."""
 
     theta0: float
     omega0: float
@@ -185,8 +187,9 @@ class SelectorParams:
 
 @dataclass(frozen=True)
 class StateAudit:
-    """Interval (F_int) and exact-pair audits of one takeoff state (SPEC §5): budgets from
-    its wheels, the interval LP, DART's closed-form certificate and the zero-width LP."""
+    """Interval (F_int) and exact-pair audits of one takeoff state (docs/platform.md,
+    reachability): budgets from its wheels, the interval LP, DART's closed-form certificate
+    and the zero-width LP."""
 
     state: TakeoffState
     budgets: Budgets
@@ -251,10 +254,10 @@ def audit_state(state: TakeoffState, params: SelectorParams) -> StateAudit:
 
 
 def realized_audit(takeoff: TakeoffState, params: SelectorParams) -> StateAudit:
-    """Realized audit after liftoff (SPEC §5): membership from the measured x₀ with its
-    measured per-wheel spins (not the mean-wheel approximation). ``takeoff.flight_time`` is
-    the T the caller declares (SPEC: the baseline estimate of the local condition).
-    ``.record("realized")`` gives the decisions-table columns."""
+    """Realized audit after liftoff (docs/selector.md, audits): membership from the measured
+    x₀ with its measured per-wheel spins (not the mean-wheel approximation).
+    ``takeoff.flight_time`` is the T the caller declares (the baseline flight-time estimate
+    of the local condition). ``.record("realized")`` gives the decisions-table columns."""
     return audit_state(takeoff, params)
 
 

@@ -1,4 +1,4 @@
-"""Physical effects a plain rigid-body car lacks (tracker issue 7, part 1).
+"""Physical effects a plain rigid-body car lacks (docs/platform.md, physics options).
 
 Each module holds one declared option of ``protocol/vehicle.yaml`` ``physics:``: its
 parameters (a frozen dataclass, ``enabled`` switches it) and the force or torque law.
