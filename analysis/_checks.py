@@ -1,7 +1,7 @@
 """Input validation shared by the statistics functions.
 
 Every check raises :class:`ValueError` with a message that names the argument and
-what is wrong with it (SPEC §9: bad input is an error, never silently repaired).
+what is wrong with it (our rule: bad input is an error, never silently repaired).
 """
 
 from __future__ import annotations
@@ -76,7 +76,7 @@ def as_float_vector(x, name: str, *, min_len: int = 1) -> np.ndarray:
 
 
 def as_session_effects(session_effects, name: str = "session_effects") -> np.ndarray:
-    """Per-session effects d̄_s as a float vector with S >= 2 (SPEC §9)."""
+    """Per-session effects d̄_s as a float vector with S >= 2."""
     d = as_float_vector(session_effects, name)
     if d.size < 2:
         raise ValueError(f"{name} needs at least S = 2 sessions, got S = {d.size}")

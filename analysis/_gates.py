@@ -1,7 +1,7 @@
 """Spec fields shared by every contrast kind, and the integrity gates of a contrast row
-(docs/statistics.md §6 "Gates"; SPEC §8-§9). A gate applies only when the spec asks for
-it; a gate the spec does not apply is None (NA in the table); a NaN statistic fails a
-gate.
+(speed match, time base, LOSO, complete window, hard limits; docs/statistics.md, contrast
+gates). A gate applies only when the spec asks for it; a gate the spec does not apply is
+None (NA in the table); a NaN statistic fails a gate.
 """
 
 from __future__ import annotations

@@ -1,6 +1,6 @@
-"""Pairing of runs within one condition (docs/statistics.md §6 "Pairing"; SPEC §8
-time-base exclusion) for the contrast and ladder rows of ``analysis.contrasts`` and the
-condition-weighted rows of ``analysis.condition_contrasts``.
+"""Pairing of runs within one condition (docs/statistics.md, pairing; runs
+that fail the time-base check are excluded and counted) for the contrast and ladder rows of
+``analysis.contrasts`` and the condition-weighted rows of ``analysis.condition_contrasts``.
 
 Rows of the run table (docs/interfaces.md §4) are paired by ``(condition, session,
 pair)``; within a condition each pair must hold exactly one run of every arm. A missing

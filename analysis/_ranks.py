@@ -1,4 +1,4 @@
-"""Paired one-sample rank and sign tests for mechanism ladders (SPEC §9; paper Sec. V
+"""Paired one-sample rank and sign tests for mechanism ladders (paper Sec. V
 "Holm-adjusted one-sided Wilcoxon", "sign-test p").
 
 - Wilcoxon signed-rank: zeros dropped (Wilcox's method, scipy's default

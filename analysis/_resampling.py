@@ -1,4 +1,4 @@
-"""Bootstrap intervals (SPEC §9; paper Sec. IV "two-level cluster bootstrap" and
+"""Bootstrap intervals (paper Sec. IV "two-level cluster bootstrap" and
 Sec. V "bootstrap 95 % CI" of median paired differences).
 
 Layout after scipy.stats ``_resampling.py``: ``_*_iv`` validates, a vectorised core
@@ -61,7 +61,7 @@ def percentile_interval(dist: np.ndarray, confidence: float) -> tuple[float, flo
 
 def cluster_replicates(d: np.ndarray, r_s: np.ndarray, n_resamples: int,
                        rng: np.random.Generator) -> np.ndarray:
-    """θ* of ``n_resamples`` two-level cluster-bootstrap replicates (SPEC §9).
+    """θ* of ``n_resamples`` two-level cluster-bootstrap replicates.
 
     ``d`` holds the paired differences grouped by session (session 0's R_0 values first,
     then session 1's, ...), ``r_s`` the R_s. One replicate draws S sessions with
@@ -90,7 +90,7 @@ def cluster_replicates(d: np.ndarray, r_s: np.ndarray, n_resamples: int,
 
 def cluster_bootstrap(a, b, session, n_resamples: int = 10_000, confidence: float = 0.95,
                       seed: int | None = 0) -> BootstrapResult:
-    """Two-level cluster bootstrap of the session-equal effect θ̂ (SPEC §9).
+    """Two-level cluster bootstrap of the session-equal effect θ̂ (paper Sec. IV).
 
     One replicate: draw S sessions with replacement; within each drawn copy (a session
     drawn twice gives two independent copies) draw R_s pairs with replacement from that
@@ -117,7 +117,8 @@ def cluster_bootstrap(a, b, session, n_resamples: int = 10_000, confidence: floa
 
 def median_bootstrap(differences, n_resamples: int = 10_000, confidence: float = 0.95,
                      seed: int | None = 0) -> BootstrapResult:
-    """Percentile bootstrap of the median paired difference (SPEC §9 mechanism ladders).
+    """Percentile bootstrap of the median paired difference (mechanism
+    ladders, paper Sec. V).
 
     One replicate: draw n paired differences with replacement, take the median.
     """

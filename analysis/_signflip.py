@@ -1,4 +1,4 @@
-"""Exact session-level sign-flip test (SPEC §9; paper Sec. IV "exact session-level
+"""Exact session-level sign-flip test (paper Sec. IV "exact session-level
 sign-flip tests").
 
 Layout after scipy.stats ``_resampling.py``: an input-validation function, the
@@ -98,7 +98,8 @@ def sign_flip_count(session_effects, alternative: str = "two-sided",
 
 def sign_flip_test(session_effects, alternative: str = "two-sided", *,
                    tie_rtol: float = TIE_RTOL) -> float:
-    """Exact sign-flip p-value of the session effects d̄_s (SPEC §9).
+    """Exact sign-flip p-value of the session effects d̄_s (two-sided: p = #{ε ∈ {±1}^S :
+    |Σ ε_s d̄_s| ≥ |Σ d̄_s|} / 2^S, identity counted, ties within ``tie_rtol``).
 
     Parameters
     ----------

@@ -1,5 +1,6 @@
-"""Contrasts across independent terms: the conditions of one study (SPEC §11 "valley
-contrasts (global and local), Holm-adjusted one-sided Wilcoxon"; paper Sec. V-C, Fig. 4)
+"""Contrasts across independent terms: the conditions of one study (the speed
+ladder's valley contrasts, global and local, Holm-adjusted one-sided Wilcoxon; paper Sec. V-C,
+Fig. 4)
 or (study, condition) cells of several studies (paper Sec. V-C, Table I: stroke-scaling
 monotonicity, robustness versus nominal). Definitions and the reasons for them:
 docs/statistics.md §9.

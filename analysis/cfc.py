@@ -1,8 +1,8 @@
-"""SAE J211-1 (ISO 6487) channel-frequency-class filter (SPEC §9; paper Sec. IV: CFC 10
+"""SAE J211-1 (ISO 6487) channel-frequency-class filter (paper Sec. IV: CFC 10
 is the highest class compliant with the 100 Hz state stream, since J211 requires
 f_s >= 10 · CFC).
 
-Coefficients (SAE J211-1 Appendix C, as fixed in SPEC §9), T = 1/f_s:
+Coefficients (SAE J211-1 Appendix C), T = 1/f_s:
 
     ω_d = 2π · CFC · 2.0775,  ω_a = tan(ω_d T / 2),  D = 1 + √2 ω_a + ω_a²
     a0 = ω_a² / D,  a1 = 2 a0,  a2 = a0
@@ -35,7 +35,7 @@ from ._checks import as_float_vector
 
 @dataclass(frozen=True)
 class CFCCoefficients:
-    """Single-pass coefficients of the J211-1 second-order section (SPEC §9).
+    """Single-pass coefficients of the J211-1 second-order section.
 
     ``a0, a1, a2`` multiply X[t], X[t−1], X[t−2]; ``b1, b2`` multiply Y[t−1], Y[t−2]
     (J211 sign convention: Y[t] = Σ a X + b1 Y[t−1] + b2 Y[t−2]).

@@ -1,6 +1,6 @@
 """Condition-weighted contrasts: a weighted sum over conditions of one arm difference
-(SPEC §11 speed-ladder valley contrasts; paper Sec. V-C, Fig. 4; docs/interfaces.md §5,
-docs/statistics.md §9).
+(speed-ladder valley contrasts; paper Sec. V-C, Fig. 4; docs/interfaces.md, contrast spec;
+docs/statistics.md, contrasts across conditions).
 
 A spec gives ``conditions: {condition: w_c}`` (nonzero, summing to zero) and
 ``arm_a``/``arm_b``: within every condition the pairs are paired as in

@@ -1,5 +1,5 @@
-"""Prespecified contrasts (SPEC §9; docs/interfaces.md §5; paper Sec. IV last paragraph
-and Sec. V) and mechanism-ladder rows.
+"""Prespecified contrasts (docs/statistics.md; docs/interfaces.md, contrast spec; paper
+Sec. IV last paragraph and Sec. V) and mechanism-ladder rows.
 
 Two kinds of contrast spec share one study's effects table and Holm within each family
 (:func:`contrast_table`): a contrast at one condition (:class:`ContrastSpec`: two arms,
@@ -279,7 +279,8 @@ def _not_run_row(spec, reason: str) -> dict:
 def contrast_table(runs: pd.DataFrame, contrasts: Iterable, alpha: float = 0.05,
                    n_resamples: int = 10_000, seed: int | None = 0,
                    not_run: Mapping[str, str] | None = None) -> pd.DataFrame:
-    """One effects row per prespecified contrast (docs/interfaces.md §5; SPEC §9).
+    """One effects row per prespecified contrast (docs/interfaces.md,
+    effects row; docs/statistics.md, contrasts).
 
     Columns: the spec fields (``arm_a``/``arm_b`` None for a ``weights`` contrast,
     ``condition`` None for a condition-weighted one); ``binary``; ``n_pairs``,
@@ -394,7 +395,7 @@ def _table(rows: list[dict], alpha: float) -> pd.DataFrame:
 # ------------------------------------------------------------------ ladders
 def ladder_table(runs: pd.DataFrame, ladders: Iterable, n_resamples: int = 10_000,
                  seed: int | None = 0, confidence: float = 0.95) -> pd.DataFrame:
-    """Mechanism-ladder rows (SPEC §9; paper Sec. V speed ladders and kicker ladders).
+    """Mechanism-ladder rows (paper Sec. V speed ladders and kicker ladders).
 
     Per spec: paired differences d = y_A − y_B over the pairs of the condition (paired
     as in :func:`contrast_table`, time-base failures excluded and counted); the median

@@ -1,4 +1,4 @@
-"""Per-run endpoints from a trace (SPEC §3 and §8; paper Sec. IV "first-contact
+"""Per-run endpoints from a trace (paper Sec. IV "first-contact
 criterion", "post-touchdown criterion", time-base check, peak deceleration, hard-limit
 audit; Sec. V lift-off window).
 
@@ -23,7 +23,7 @@ Event indices (control steps, 0-based; definitions in docs/statistics.md):
   k_fc (t in [t_fc, t_fc + 2 s)); complete when the trace holds all of them.
 
 Wheel contact flags are used as recorded (sim applies the "distance <= 0 or normal
-force > 0" rule of SPEC §1).
+force > 0" rule; docs/platform.md, contact).
 """
 
 from __future__ import annotations
@@ -63,7 +63,8 @@ ENDPOINT_COLUMNS = (
 
 @dataclass(frozen=True)
 class EndpointParams:
-    """Endpoint thresholds (protocol values; defaults are SPEC §3/§8 and paper Sec. IV).
+    """Endpoint thresholds (protocol values; defaults are paper Sec. IV's
+    bounds and docs/statistics.md, endpoints).
 
     Attributes
     ----------
@@ -226,14 +227,14 @@ def find_events(trace: pd.DataFrame, face_start_x_m: float,
 def timebase_check(vz_massavg: np.ndarray, start: int, end: int,
                    params: EndpointParams, aero_dvz: np.ndarray | None = None
                    ) -> tuple[bool, float]:
-    """Ballistic time-base check (SPEC §8): Δt_eff = Δv_z / (g N_steps).
+    """Ballistic time-base check: Δt_eff = Δv_z / (g N_steps).
 
     Over steps start..end (free flight), N_steps = end − start and
     Δt_eff = (v_z[start] − v_z[end] + A[end] − A[start]) / (g N_steps) must equal the
     control period within ``timebase_rtol`` (relative). A is the trace's
     ``aero_dvz_mps``: the platform's modelled aerodynamic impulse per unit mass
     (physics.aero, docs/platform.md), so that a flight slowed by drag is not mistaken for
-    a broken time base; without it (A = 0) this is SPEC §8's drag-free formula. Returns
+    a broken time base; without it (A = 0) this is the drag-free formula above. Returns
     ``(ok, dt_eff)``; when N_steps is below ``min_ballistic_steps`` or the velocities are
     not finite the check is not applicable and ``(True, nan)`` is returned.
     """
@@ -294,7 +295,8 @@ def empty_trace_endpoints() -> dict:
 
 
 def run_endpoints(trace: pd.DataFrame, record, params=None) -> dict:
-    """Endpoints of one run (docs/interfaces.md §4 columns, SPEC §8).
+    """Endpoints of one run (docs/interfaces.md, run-table columns;
+    docs/statistics.md, endpoints).
 
     Parameters
     ----------

@@ -1,4 +1,4 @@
-"""Session-level statistics of the DART-S reproduction (SPEC §9; paper Sec. IV last
+"""Session-level statistics of the DART-S reproduction (paper Sec. IV last
 paragraph: "equal-weight session effects, a two-level cluster bootstrap, exact
 session-level sign-flip tests, leave-one-session-out direction checks, and Holm
 correction within each claim family"; Sec. V mechanism ladders).
@@ -8,7 +8,7 @@ Notation: S sessions, R_s paired repetitions in session s, arms A and B, outcome
 d̄_s = mean_r d_sr; session-equal effect θ̂ = mean_s d̄_s (not the pooled mean of the
 d_sr when the R_s differ).
 
-Fixed interface (docs/interfaces.md; tracker issue 3):
+Fixed interface (docs/interfaces.md; tests and the pipeline call these by name):
 :func:`sign_flip_test`, :func:`holm`, :func:`wilson_interval`,
 :func:`session_equal_effect`, :func:`cluster_bootstrap_ci`, :func:`loso_consistent`,
 and the mechanism-ladder tests :func:`wilcoxon_exact`, :func:`sign_test`,
@@ -60,7 +60,7 @@ __all__ = [
 # --------------------------------------------------------------------------- effects
 @dataclass(frozen=True, eq=False)
 class SessionEffect:
-    """Session-equal effect θ̂ = mean_s d̄_s (SPEC §9).
+    """Session-equal effect θ̂ = mean_s d̄_s, not the pooled mean when R_s differ.
 
     Attributes
     ----------
@@ -98,7 +98,7 @@ def session_equal_effect(a, b, session) -> SessionEffect:
 
 def cluster_bootstrap_ci(a, b, session, n_resamples: int = 10_000, confidence: float = 0.95,
                          seed: int | None = 0) -> tuple[float, float]:
-    """Two-level cluster-bootstrap percentile interval of θ̂ (SPEC §9).
+    """Two-level cluster-bootstrap percentile interval of θ̂ (paper Sec. IV).
 
     See :func:`analysis._resampling.cluster_bootstrap` (sessions with replacement, then
     R_s whole pairs with replacement within each drawn copy). Returns ``(low, high)``.
@@ -114,7 +114,7 @@ def loso_means(session_effects) -> np.ndarray:
 
 
 def loso_consistent(session_effects, *, tie_rtol: float = TIE_RTOL) -> bool:
-    """LOSO direction check (SPEC §9): every θ̂₋ᵢ has the (nonzero) sign of θ̂.
+    """LOSO direction check: every θ̂₋ᵢ has the (nonzero) sign of θ̂.
 
     Signs are read from sums (sign θ̂₋ᵢ = sign Σ_{s≠i} d̄_s), each an exactly rounded
     ``math.fsum``; a sum counts as zero when |sum| <= tie_rtol · Σ_s |d̄_s| (the
@@ -159,7 +159,7 @@ def holm(pvalues) -> np.ndarray:
 
 # --------------------------------------------------------------------------- Wilson
 def wilson_interval(k: int, n: int, confidence: float = 0.95) -> tuple[float, float]:
-    """Wilson score interval for a binomial proportion k/n, clipped to [0, 1] (SPEC §9).
+    """Wilson score interval for a binomial proportion k/n, clipped to [0, 1].
 
     center = (k + z²/2) / (n + z²), half-width = z / (n + z²) · sqrt(k (n − k) / n + z²/4),
     z = Φ⁻¹((1 + confidence)/2). The bounds are exactly 0 for k = 0 and exactly 1 for
@@ -186,5 +186,6 @@ def wilson_interval(k: int, n: int, confidence: float = 0.95) -> tuple[float, fl
 # --------------------------------------------------------------------------- ladders
 def median_bootstrap_ci(differences, n_resamples: int = 10_000, confidence: float = 0.95,
                         seed: int | None = 0) -> tuple[float, float]:
-    """Percentile bootstrap interval of the median paired difference (SPEC §9)."""
+    """Percentile bootstrap interval of the median paired difference
+    (mechanism ladders, paper Sec. V)."""
     return median_bootstrap(differences, n_resamples, confidence, seed).interval
