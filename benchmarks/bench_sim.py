@@ -1,4 +1,5 @@
-"""Simulator cost on one core (SPEC §1: goal ≤ 0.05 wall s per simulated second).
+"""Simulator cost on one core (goal ≤ 0.05 wall s per simulated second;
+docs/platform.md, cost).
 
 Prints, for the 35°/13 m/s tabletop run with control and logging (neutral and DART):
 wall seconds per simulated second and runs per second in one warm session, the cost of
@@ -23,7 +24,7 @@ sys.path.insert(0, str(ROOT))
 
 import sim  # noqa: E402
 
-SPEC = {"run_id": "bench", "entry_speed_mps": 13.0, "timeout_s": 12.0,
+RUN_SPEC = {"run_id": "bench", "entry_speed_mps": 13.0, "timeout_s": 12.0,
         "terrain": {"profile": "tabletop", "angle_deg": 35.0, "rise_m": 3.0,
                     "fillet_radius_m": 10.0, "lip_radius_m": None, "lip_arc_m": None,
                     "runup_m": 50.0, "gap_m": 15.0, "washboard": None},
@@ -49,12 +50,12 @@ def main() -> None:
     print(f"pid {os.getpid()}, one core, python {sys.version.split()[0]}")
     with sim.Session() as session:
         for airborne in ("none", "dart"):
-            spec = {**SPEC, "controller": {"action": "neutral", "airborne": airborne}}
+            spec = {**RUN_SPEC, "controller": {"action": "neutral", "airborne": airborne}}
             wall, simulated = _warm(session, spec, args.repeats)
             print(f"35°/13 neutral + airborne={airborne}: "
                   f"{wall / simulated:.4f} wall s per simulated s, "
                   f"{args.repeats / wall:.2f} runs/s ({simulated / args.repeats:.2f} s runs)")
-        flat = {**SPEC, "terrain": {"profile": "flat"}, "entry_speed_mps": 0.0,
+        flat = {**RUN_SPEC, "terrain": {"profile": "flat"}, "entry_speed_mps": 0.0,
                 "timeout_s": 0.01}
         session.run(flat)
         t0 = time.perf_counter()
@@ -62,10 +63,10 @@ def main() -> None:
             session.run(flat)
         print(f"world rebuild (resetSimulation + build + 2 steps): "
               f"{(time.perf_counter() - t0) / 20 * 1e3:.1f} ms")
-        per_sim_s, _ = _warm(session, SPEC, 1)
+        per_sim_s, _ = _warm(session, RUN_SPEC, 1)
     code = "import json, sys, sim; sim.simulate(json.loads(sys.argv[1]))"
     t0 = time.perf_counter()
-    subprocess.run([sys.executable, "-c", code, json.dumps(SPEC)], cwd=ROOT, check=True,
+    subprocess.run([sys.executable, "-c", code, json.dumps(RUN_SPEC)], cwd=ROOT, check=True,
                    capture_output=True)
     total = time.perf_counter() - t0
     print(f"fresh process with one run: {total:.2f} s; minus a warm run ({per_sim_s:.2f} s): "

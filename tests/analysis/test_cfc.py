@@ -1,5 +1,5 @@
-"""SAE J211-1 CFC filter (SPEC §9): coefficients, an independent lfilter reference with
-the documented start-up convention, zero phase, DC gain and the −3 dB point."""
+"""SAE J211-1 CFC filter (paper Sec. IV: CFC 10): coefficients, an independent lfilter
+reference with the documented start-up convention, zero phase, DC gain and the −3 dB point."""
 
 from __future__ import annotations
 

@@ -1,4 +1,5 @@
-"""Contrast and ladder tables on synthetic run tables (SPEC §9; docs/interfaces.md §5)."""
+"""Contrast and ladder tables on synthetic run tables (docs/statistics.md, contrasts;
+docs/interfaces.md, contrast spec and effects row)."""
 
 from __future__ import annotations
 

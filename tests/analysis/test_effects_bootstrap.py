@@ -1,4 +1,5 @@
-"""Session-equal effect, two-level cluster bootstrap and LOSO (SPEC §9)."""
+"""Session-equal effect, two-level cluster bootstrap and LOSO (paper Sec. IV;
+docs/statistics.md)."""
 
 from __future__ import annotations
 

@@ -1,4 +1,5 @@
-"""Endpoints on synthetic traces with known answers (SPEC §3, §8; docs/interfaces.md §4)."""
+"""Endpoints on synthetic traces with known answers (paper Sec. IV;
+docs/statistics.md, endpoints; docs/interfaces.md, run table)."""
 
 from __future__ import annotations
 

@@ -1,5 +1,5 @@
-"""The ballistic time-base check with the modelled aerodynamic impulse (SPEC §8 plus the
-``aero_dvz_mps`` term, docs/statistics.md)."""
+"""The ballistic time-base check with the modelled aerodynamic impulse (Δt_eff = Δv_z /
+(g N_steps) plus the ``aero_dvz_mps`` term, docs/statistics.md)."""
 
 import numpy as np
 import pytest

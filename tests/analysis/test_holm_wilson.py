@@ -1,4 +1,5 @@
-"""Holm step-down and Wilson intervals (SPEC §9) against statsmodels, hand cases and
+"""Holm step-down and Wilson intervals (plain Holm, not Holm–Šidák; Wilson
+clipped to [0, 1]) against statsmodels, hand cases and
 properties."""
 
 from __future__ import annotations

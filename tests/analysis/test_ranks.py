@@ -1,4 +1,4 @@
-"""Mechanism-ladder tests (SPEC §9): exact Wilcoxon signed-rank, sign test, bootstrap CI
+"""Mechanism-ladder tests (paper Sec. V): exact Wilcoxon signed-rank, sign test, bootstrap CI
 of the median paired difference; against scipy and an exact enumeration."""
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""Exact sign-flip test (SPEC §9) against hand cases, an exact rational enumeration,
+"""Exact sign-flip test (paper Sec. IV) against hand cases, an exact rational enumeration,
 scipy.stats.permutation_test, and properties."""
 
 from __future__ import annotations

@@ -1,4 +1,5 @@
-"""Blow-ups end the run incomplete with a reason; the session carries on (SPEC §3, §7)."""
+"""Blow-ups end the run incomplete with a reason; the session carries on (incomplete runs are
+kept and count as endpoint failures; docs/platform.md, run phases)."""
 
 import math
 

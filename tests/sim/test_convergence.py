@@ -1,4 +1,5 @@
-"""Time-step convergence (SPEC §1): 1 ms physics against 0.5 ms at 35°/13 m/s.
+"""Time-step convergence (docs/platform.md, time-step convergence): 1 ms physics against
+0.5 ms at 35°/13 m/s.
 
 With the protocol's physics options (tyre force in place of the rigid wheel contact;
 docs/platform.md) the measured 1 ms − 0.5 ms differences are: takeoff speed +0.08 %, pitch

@@ -1,4 +1,4 @@
-"""DART airborne law and spin guard (SPEC §4)."""
+"""DART airborne law and spin guard (paper Sec. III-D; docs/platform.md, controllers)."""
 
 import math
 
@@ -21,10 +21,11 @@ def test_dart_moves_landing_pitch_toward_surface(run_cached):
 
 
 # The guard tests fly the 30°/13 m/s tabletop with the protocol's physics options: there the
-# natural first contact is the steepest (−24°, SPEC §1a), DART drives the wheels hardest and
-# the spins reach the guard (measured 199.9 rad/s guarded, 227.8 unguarded).  At 35°/13 the
-# motor's power limit (physics.motor: 350 N·m left at 200 rad/s) keeps DART's wheels at
-# 193 rad/s, guarded or not, so the guard never acts there (it did without the envelope).
+# natural first contact is the steepest (−24°, measured on a prototype of this platform),
+# DART drives the wheels hardest and the spins reach the guard (measured 199.9 rad/s
+# guarded, 227.8 unguarded).  At 35°/13 the motor's power limit (physics.motor: 350 N·m left
+# at 200 rad/s) keeps DART's wheels at 193 rad/s, guarded or not, so the guard never acts
+# there (it did without the envelope).
 GUARD_CASE = {"angle": 30.0, "speed": 13.0}
 
 

@@ -1,4 +1,4 @@
-"""DART speed gate (SPEC §4): pass / reshape / refuse at the latch."""
+"""DART speed gate (paper Sec. III-C, Table I): pass / reshape / refuse at the latch."""
 
 import pytest
 

@@ -1,4 +1,5 @@
-"""The decision latch calls one chooser with the latch state (SPEC §4 seam for DART-S)."""
+"""The decision latch calls one chooser with the latch state (the seam
+for DART-S; docs/selector.md, the selector in the run loop)."""
 
 import pytest
 

@@ -1,4 +1,5 @@
-"""Outcome table: paired preset+DART vs DART evidence (sim/control/outcome.py, SPEC §6)."""
+"""Outcome table: paired preset+DART vs DART evidence (sim/control/outcome.py;
+docs/selector.md, outcome table)."""
 
 from __future__ import annotations
 

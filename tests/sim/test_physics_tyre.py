@@ -54,7 +54,7 @@ def test_static_ride_height_is_the_loaded_radius(run_cached):
     from tests.sim.conftest import flat_spec
     tr = run_cached(flat_spec()).trace
     assert tr.z_m.iloc[-1] == pytest.approx(tr.z_m.iloc[0], abs=1e-3)
-    assert tr.z_m.iloc[-1] == pytest.approx(0.627, abs=2e-3)     # chassis COM (SPEC §1a)
+    assert tr.z_m.iloc[-1] == pytest.approx(0.627, abs=2e-3)     # chassis COM at static ride height
 
 
 def test_tyre_deflects_on_landing_and_lowers_peak_deceleration():

@@ -1,4 +1,5 @@
-"""Exact-pair certificate, interval LP and wheel budgets (sim/control/reach.py, SPEC §5)."""
+"""Exact-pair certificate, interval LP and wheel budgets (sim/control/reach.py;
+docs/platform.md, reachability)."""
 
 from __future__ import annotations
 
@@ -18,7 +19,7 @@ from sim.control.reach import (
     wheel_budgets,
 )
 
-A_THETA = 4 * 1200.0 / 2043.0  # SPEC §1: ≈ 2.35 rad/s²
+A_THETA = 4 * 1200.0 / 2043.0  # a_θ = 4 τ_max / I_yy ≈ 2.35 rad/s² (paper Sec. IV)
 PROPERTY = settings(max_examples=120, deadline=None, derandomize=True,
                     suppress_health_check=[HealthCheck.filter_too_much])
 
@@ -71,8 +72,9 @@ def test_budget_rejects_bad_wheels(speeds):
 # --- closed form: hand cases ---------------------------------------------------------------
 
 def test_rate_beyond_directional_budget_is_uncertified_and_lp_agrees():
-    # SPEC §1 natural jump: ω₀ = −0.665 rad/s nose-down at takeoff; wheels ≈ +40 rad/s give
-    # B↑ ≈ 0.20 rad/s, far less than the 0.665 rad/s the wheels would have to add.
+    # natural 35°/13 m/s jump as measured on a prototype: ω₀ = −0.665 rad/s nose-down at
+    # takeoff; wheels ≈ +40 rad/s give B↑ ≈ 0.20 rad/s, far less than the 0.665 rad/s the
+    # wheels would have to add.
     b = wheel_budgets([40.0] * 4, 1.2, 2043.0)
     cert = exact_pair_certificate(0.58, -0.665, b.b_up, b.b_down, A_THETA, 1.55)
     assert not cert.certified and cert.reason == "rate_infeasible"

@@ -1,4 +1,4 @@
-"""DART-S selector (sim/control/selector.py; SPEC §6, paper Sec. III C)."""
+"""DART-S selector (sim/control/selector.py; paper Sec. III C; docs/selector.md)."""
 
 from __future__ import annotations
 
@@ -25,8 +25,9 @@ from sim.control.selector import (
     select,
 )
 
-# SPEC §1 natural jump (35°/13 m/s): pitch 33.3°, rate −0.665 rad/s, flight 1.55 s; wheels
-# near v/r. With B↑ ≈ 0.20 rad/s it cannot reach |ω(T)| ≤ 25°/s: outside F_int.
+# Natural jump (35°/13 m/s) as measured on a prototype: pitch 33.3°, rate −0.665 rad/s,
+# flight 1.55 s; wheels near v/r. With B↑ ≈ 0.20 rad/s it cannot reach |ω(T)| ≤ 25°/s:
+# outside F_int.
 NATURAL = TakeoffState(theta0=math.radians(33.3), omega0=-0.665, wheel_speeds=(40.0,) * 4,
                        flight_time=1.55)
 # Shifts (Δθ₀, Δω_θ0, ΔΩ̄); with NATURAL each row states which screens admit it.

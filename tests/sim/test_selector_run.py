@@ -1,6 +1,6 @@
 """DART-S selector in the run loop (controller.action: selector; docs/selector.md §6).
 
-Constructed tables: the baseline predicts the SPEC §1 natural state (outside F_int) on the
+Constructed tables: the baseline predicts the measured natural state (outside F_int) on the
 35° tabletop (12–14 m/s) and the 20° R = 35 m kicker (15–18 m/s); the static CalMap shift
 moves it inside; the outcome table is positive except where a test makes it negative.
 """

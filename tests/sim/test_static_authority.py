@@ -1,4 +1,4 @@
-"""Static authority (paper Table I, SPEC §1): full lift / drop move the ride height by
+"""Static authority (paper Table I): full lift / drop move the ride height by
 +8.3 / −6.3 cm and the nose-up / nose-down presets pitch the body by +3.5° / −3.6°,
 each within ±15 %."""
 

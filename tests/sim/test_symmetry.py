@@ -1,5 +1,6 @@
-"""Roll symmetry (SPEC §1a pitfall 1): a symmetric car on a symmetric jump with symmetric
-inputs must keep |roll| small, or the roll criterion measures numerics.  "Small" here is
+"""Roll symmetry (docs/platform.md, roll symmetry; a prototype built up 20–47° of roll from
+solver symmetry breaking): a symmetric car on a symmetric jump with symmetric inputs must
+keep |roll| small, or the roll criterion measures numerics.  "Small" here is
 2° over flight and the 2 s landing window (the criterion itself is 30°), run with the
 protocol's physics options; 45°/16 m/s is the fastest and steepest corner of the boundary
 scan (30–45° × 8–16 m/s), 35°/19.5 m/s the fastest approach.  Measured with the tyre force:

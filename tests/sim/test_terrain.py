@@ -1,4 +1,4 @@
-"""Terrain profiles and meshes (SPEC §2)."""
+"""Terrain profiles and meshes (paper Sec. IV, Fig. 2b; docs/platform.md, terrain)."""
 
 import math
 

@@ -3,7 +3,7 @@ script that made the numbers is committed beside them).
 
 Every number is produced by an implementation independent of ``analysis``:
 
-- CFC: ``scipy.signal.lfilter`` with the SPEC §9 coefficients rebuilt here and each
+- CFC: ``scipy.signal.lfilter`` with the SAE J211-1 coefficients rebuilt here and each
   pass started at ``lfilter_zi · first sample`` (the convention of analysis/cfc.py);
 - sign flip: ``scipy.stats.permutation_test(..., permutation_type="samples",
   n_resamples=np.inf)`` with the statistic Σ x on the single sample;
