@@ -1,5 +1,5 @@
-"""Selector branch-fidelity audit of a calibration study (paper Sec. V after Table I; SPEC
-§11 "branch fidelity (positive, negative, boundary branches)").
+"""Selector branch-fidelity audit of a calibration study (paper Sec. V-C after Table I:
+branch fidelity over positive, negative and boundary branches; docs/selector.md, audits).
 
 Quantity: for every query of a suite placed on the study's calibration points by the fixed
 rules below, the branch the audited DART-S selector takes (*observed*: ``latch.decide``

@@ -1,5 +1,5 @@
 """The specified branch of a DART-S query, stated on the calibration tables (paper Sec.
-III-C; SPEC §6 and §11 "branch fidelity"; docs/selector.md §4-§6).
+III-C; docs/selector.md, selector and branch-fidelity audit).
 
 The selector branch-fidelity audit (pipeline/audits/branch_fidelity.py) compares what the selector
 does (``latch.decide``) with what this module says it should do. The statement below is
@@ -159,7 +159,8 @@ def baseline_supports(cfg: "SelectorConfig", angle_deg: float, speed_mps: float)
 
 def in_f_int(state: "TakeoffState", cfg: "SelectorConfig") -> bool:
     """F_int membership of a takeoff state (interval LP with its own wheel budgets and the
-    audited selector's half-widths, a_θ, inertias, envelope and dt; SPEC §5)."""
+    audited selector's half-widths, a_θ, inertias, envelope and dt; docs/platform.md,
+    reachability)."""
     from sim.control.reach import interval_reachable, wheel_budgets
 
     p = cfg.params

@@ -1,4 +1,5 @@
-"""Selector perturbation audit of a calibration study (paper Sec. V after Table I; SPEC §11).
+"""Selector perturbation audit of a calibration study (paper Sec. V-C after Table I;
+docs/selector.md, audits).
 
 Quantity: the DART-S decision at every calibration point of a calibration study when the
 selector's coarse inputs are wrong — angle estimate α̂ = α + e_α, speed estimate

@@ -1,6 +1,6 @@
 """The DART speed gate's table: gate.parquet of a calibration study with a ``gate_rule``
 (paper Sec. III-C, "DART back-propagates the landing constraint into a feasible-takeoff
-set and can refuse a jump or reshape"; SPEC §4 "DART speed gate / no-go").
+set and can refuse a jump or reshape"; docs/platform.md, controllers: pass, reshape or refuse).
 
 One row per calibration point (ramp-profile class, designed ramp angle in degrees,
 commanded entry speed in m/s, as ``pipeline.calibration.selector_tables.point``) from the
@@ -58,7 +58,7 @@ class GateRule:
         ok = runs["post_touchdown_ok"]
         if ok.isna().any():
             raise ValueError("post_touchdown_ok missing in a DART calibration run "
-                             "(an incomplete run must already be a failure, SPEC §7)")
+                             "(an incomplete run must already be a failure)")
         landed = ok.astype(bool)
         if self.max_landing_pitch_error_deg is not None:
             error_deg = (runs["first_contact_pitch_rad"] - runs["theta_surf_rad"]).abs()

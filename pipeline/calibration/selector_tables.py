@@ -42,7 +42,8 @@ def calibration_runs(protocol, study_id: str, runs: pd.DataFrame) -> tuple[pd.Da
 
     Adds ``profile_class``, ``angle_deg``, ``speed_mps`` (from the condition) and ``action``
     (= ``controller_action``: neutral for the DART arm, the preset id otherwise). Runs that
-    fail the time-base check are excluded (SPEC §8: excluded from analysis and counted);
+    fail the time-base check are excluded (excluded from analysis and counted, as in
+    every contrast);
     the pair of an excluded run then lacks an arm and drops out of the paired tables.
     """
     keyed = runs.copy()

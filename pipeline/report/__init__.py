@@ -1,4 +1,5 @@
-"""The reviewer-facing report of a finished profile: results/report/ (issue 6).
+"""The reviewer-facing report of a finished profile: results/report/ (every value read from
+the run's Parquet files; docs/pipeline.md).
 
 ``python -m pipeline report --profile P --out results/report`` writes ``report.md``,
 ``report.html`` (self-contained: figures embedded), ``tables/*.tex`` and
@@ -6,10 +7,12 @@
 the profile (the report is generated, never hand-edited). Modules, one job each:
 
 - :mod:`~pipeline.report.inputs`: read the Parquet inputs (hash-checked), condition table;
-- :mod:`~pipeline.report.sections.contrasts`: the contrast table (SPEC §9, paper Sec. V);
-- :mod:`~pipeline.report.sections.integrity`: run counts, exclusions and deviations (SPEC §8, §10);
+- :mod:`~pipeline.report.sections.contrasts`: the contrast table (paper Sec. V);
+- :mod:`~pipeline.report.sections.integrity`: run counts, exclusions and deviations
+  from the frozen protocol;
 - :mod:`~pipeline.report.sections.static`: the static-authority summary (paper Table I);
-- :mod:`~pipeline.report.sections.ablation`: the physics-option ablation summary (issue 7);
+- :mod:`~pipeline.report.sections.ablation`: the physics-option ablation summary
+  (docs/platform.md, physics options);
 - :mod:`~pipeline.report.sections.ballistic`: the ballistic estimate of the preset shift
   (paper Sec. V);
 - :mod:`~pipeline.report.sections.decisions`: the selector-decisions summary (docs/selector.md §4);

@@ -1,4 +1,5 @@
-"""Physics-option ablation summary (tracker issue 7 part 1; docs/platform.md "Ablation").
+"""Physics-option ablation summary (docs/platform.md, physics options and
+ablation).
 
 The ablation is a set of small studies whose ids start with ``ablation_``; each runs the
 same conditions and arms (the natural jump and the static nose-up preset) with one

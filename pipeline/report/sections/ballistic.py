@@ -1,5 +1,5 @@
-"""Ballistic estimate of the preset's landing-pitch shift (SPEC §11 cross-geometry
-"ballistic estimate Δ_land ≈ Δθ₀ + Δω_θ0 T"; paper Sec. V).
+"""Ballistic estimate of the preset's landing-pitch shift (the cross-geometry
+study's ballistic estimate Δ_land ≈ Δθ₀ + Δω_θ0 T; paper Sec. V-B, Fig. 3).
 
 For every jump study with a natural arm (controller action neutral, airborne none) and a
 static-preset arm (action static, airborne none), the runs of the two arms are paired by
@@ -10,7 +10,8 @@ minus natural:
 - Δθ₀ = Δ ``takeoff_pitch_rad``, Δω = Δ ``takeoff_pitch_rate_radps``;
 - T = ``flight_time_s`` of the natural run (first contact minus liftoff,
   ``analysis.endpoints``). The paper names T only "flight time" and reports it unchanged
-  between the arms to within 1 %; SPEC §5 takes T from the baseline (natural) state, so
+  between the arms to within 1 %; the reachability audit takes T from the baseline (natural)
+  state, so
   the natural run's T is used;
 - predicted Δ̂_land = Δθ₀ + Δω T, observed Δ_land = Δ ``first_contact_pitch_rad``,
   residual = observed − predicted.
@@ -49,7 +50,7 @@ SOURCE = ("Per study, condition and static-preset arm (preset minus the natural 
           "by condition, session and pair): `d_theta0_deg` = takeoff pitch shift, "
           "`d_omega_degps` = takeoff pitch-rate shift, `T_s` = flight time of the natural "
           "run (first contact minus liftoff; the paper names T only \"flight time\", "
-          "unchanged between the arms to within 1 %, and SPEC §5 takes T from the "
+          "unchanged between the arms to within 1 %, and the reachability audit takes T from the "
           "baseline state), `predicted_d_land_deg` = d_theta0 + d_omega T per pair, "
           "`observed_d_land_deg` = first-contact pitch shift, `residual_deg` = observed - "
           "predicted; each the session-equal mean over the `pairs` used (mean over "

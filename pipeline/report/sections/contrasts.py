@@ -1,4 +1,5 @@
-"""The contrast table: one row per prespecified contrast (SPEC §9; paper Sec. IV-V).
+"""The contrast table: one row per prespecified contrast (paper Sec. IV-V;
+docs/statistics.md).
 
 Per row: the contrast (arm A - arm B, the weighted sum of a ``weights`` contrast, the
 condition-weighted sum of arm-difference effects of a ``conditions`` contrast, or the

@@ -1,4 +1,5 @@
-"""Integrity sections: run counts and exclusions per arm, deviations (SPEC §7, §8, §10).
+"""Integrity sections: run counts and exclusions per arm, deviations (docs/statistics.md,
+gates; docs/protocol.md, freezing).
 
 Incomplete runs (crash, NaN, timeout) are kept and count as endpoint failures; records
 failing the ballistic time-base check (run table ``timebase_ok`` false) are excluded
