@@ -11,8 +11,7 @@ minus natural:
 - T = ``flight_time_s`` of the natural run (first contact minus liftoff,
   ``analysis.endpoints``). The paper names T only "flight time" and reports it unchanged
   between the arms to within 1 %; the reachability audit takes T from the baseline (natural)
-  state, so
-  the natural run's T is used;
+  state, so the natural run's T is used;
 - predicted Δ̂_land = Δθ₀ + Δω T, observed Δ_land = Δ ``first_contact_pitch_rad``,
   residual = observed − predicted.
 
