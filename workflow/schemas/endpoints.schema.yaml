@@ -1,7 +1,8 @@
 $schema: "https://json-schema.org/draft/2020-12/schema"
 title: endpoint parameters (protocol/endpoints.yaml)
 description: >
-  Thresholds of the success criteria and audits (SPEC section 8). Together with
+  Thresholds of the success criteria and audits (paper Sec. IV; docs/statistics.md,
+  endpoints). Together with
   analysis.yaml timebase_rtol they are passed verbatim as the params of
   analysis.endpoints.run_endpoints (fields of analysis.endpoints.EndpointParams).
 type: object

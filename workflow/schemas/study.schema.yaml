@@ -58,7 +58,8 @@ properties:
         required: [min_success_difference, min_preset_rate]
         description: >
           a preset is eligible at a point iff k_preset - k_dart >= min_success_difference
-          and k_preset / n_preset >= min_preset_rate (post-touchdown criterion, SPEC §6)
+          and k_preset / n_preset >= min_preset_rate (post-touchdown criterion; docs/selector.md,
+          outcome table)
         properties:
           min_success_difference: {type: integer}
           min_preset_rate: {type: number, minimum: 0, maximum: 1}
@@ -130,8 +131,8 @@ properties:
     additionalProperties: false
     required: [baseline_arm, treatment_arm, endpoint, selection]
     description: >
-      Makes this a boundary-location scan (stage 1, issue 7 section 2; docs/pipeline.md
-      "Boundary location"): each condition is a grid point (designed ramp angle of its
+      Makes this a boundary-location scan (stage 1 of boundary location;
+      docs/protocol.md, located conditions): each condition is a grid point (designed ramp angle of its
       terrain, entry speed); boundary.parquet holds k/n per arm at every point and the
       point the preregistered selection rule picks, fixed in protocol/stage2.lock.
     properties:

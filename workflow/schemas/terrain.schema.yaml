@@ -1,4 +1,4 @@
-# JSON Schema (draft 2020-12) for protocol/terrain.yaml (SPEC §2). Each profile is a fully
+# JSON Schema (draft 2020-12) for protocol/terrain.yaml (paper Sec. IV, Fig. 2b). Each profile is a fully
 # resolved run-spec `terrain:` mapping (docs/interfaces.md §1); sim.spec adds the geometric
 # rule the schema cannot express: R_f (1 - cos a) (+ kicker lip rise) < rise_m.
 $schema: https://json-schema.org/draft/2020-12/schema

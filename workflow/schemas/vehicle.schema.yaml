@@ -1,4 +1,4 @@
-# JSON Schema (draft 2020-12) for protocol/vehicle.yaml (SPEC §1, §1a). sim.vehicle
+# JSON Schema (draft 2020-12) for protocol/vehicle.yaml (paper Sec. IV, Table I). sim.vehicle
 # applies the same bounds when it builds the vehicle; docs/platform.md explains the values.
 $schema: https://json-schema.org/draft/2020-12/schema
 title: DART-S vehicle
