@@ -69,9 +69,11 @@ controllers:
     airborne: dart_unguarded
     speed_gate: false
     params: {preset_u: [1.0, 1.0, -1.0, -1.0]}
-  # DART-S (SPEC §6): the selector picks neutral / static / timed at the latch, DART flies.
-  # delta_angle_deg / delta_speed_mps = the perturbation-audit bounds (SPEC §11: ±0.5°,
-  # ±0.2 m/s); n_min = 2 m/s² (SPEC §6, R = 35 m ladder; g cos α on a tabletop is far above).
+  # DART-S (paper Sec. III-C; docs/selector.md): the selector picks neutral / static / timed
+  # at the latch, DART flies. delta_angle_deg / delta_speed_mps = the perturbation-audit
+  # bounds (paper Sec. V-C: ±0.5°, ±0.2 m/s); n(v) = g cos α − v²/R ≤ n_min refuses the
+  # preset, n_min = 2 m/s² (paper Sec. V-D, R = 35 m ladder; g cos α on a tabletop is far
+  # above).
   dart_s:
     description: DART-S, joint rule (outcome evidence and interval screen), then DART
     action: selector
@@ -79,7 +81,7 @@ controllers:
     speed_gate: false
     params:
       selector: {variant: joint, delta_angle_deg: 0.5, delta_speed_mps: 0.2, n_min_mps2: 2.0}
-  # The DART speed gate (SPEC §4, paper Sec. III-C): at the latch, pass / reshape / refuse
+  # The DART speed gate (paper Sec. III-C, Table I): at the latch, pass / reshape / refuse
   # from params.gate_table, which the pipeline embeds from the study's calibration
   # (calibrated_by, its gate.parquet: the rows of the condition's class and exact angle).
   dart_gated:

@@ -1,5 +1,6 @@
-# Endpoint parameters (SPEC §3, §8; paper Sec. IV), schema workflow/schemas/endpoints.schema.yaml.
-# Passed with analysis.yaml timebase_rtol as params of analysis.endpoints.run_endpoints.
+# Endpoint parameters (paper Sec. IV; docs/statistics.md, endpoints), schema
+# workflow/schemas/endpoints.schema.yaml. Passed with analysis.yaml timebase_rtol as params
+# of analysis.endpoints.run_endpoints.
 pitch_bound_deg: 35.0        # both criteria: |pitch| ≤ 35° ...
 roll_bound_deg: 30.0         # ... and |roll| ≤ 30°
 tumble_pitch_deg: 85.0       # tumble in the window: |pitch| > 85° ...

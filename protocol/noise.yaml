@@ -1,8 +1,9 @@
-# Injected nuisance (SPEC §7), schema workflow/schemas/noise.schema.yaml.
+# Injected nuisance (docs/protocol.md, seeds and nuisance), schema
+# workflow/schemas/noise.schema.yaml.
 # PyBullet is bit-deterministic: without these draws every repetition is a copy.
 # session: drawn once per session; pair: drawn once per paired repetition and shared
-# by every arm of the pair (common random numbers). Magnitudes follow the SPEC §1a
-# prototype: entry speed is the only nuisance that moves outcomes much; a pair-level
+# by every arm of the pair (common random numbers). Magnitudes follow a measured prototype
+# of this platform: entry speed is the only nuisance that moves outcomes much; a pair-level
 # sd of 0.03–0.05 m/s gave 0.5–0.8° first-contact spread.
 models:
   standard:

@@ -1,12 +1,13 @@
-# Terrain profiles (SPEC §2; paper Sec. IV, Fig. 2b). The pipeline resolves a study's
-# profile name to one of the fully resolved mappings under `profiles:` and passes it as a
-# run spec's `terrain:` (docs/interfaces.md §1). Degrees at this boundary, metres otherwise.
-# x = 0 is the fillet start; the car starts runup_m before it. The ground, gap floor and
-# landing are the plane z = 0 (theta_surf = 0); gap_m places the landing zone after the
-# back face. Rejected by sim: R_f (1 - cos a) (+ the kicker lip rise) >= rise_m.
+# Terrain profiles (paper Sec. IV, Fig. 2b; docs/platform.md, terrain). The pipeline
+# resolves a study's profile name to one of the fully resolved mappings under `profiles:`
+# and passes it as a run spec's `terrain:` (docs/interfaces.md, run spec). Degrees at this
+# boundary, metres otherwise. x = 0 is the fillet start; the car starts runup_m before it.
+# The ground, gap floor and landing are the plane z = 0 (theta_surf = 0); gap_m places the
+# landing zone after the back face. Rejected by sim: R_f (1 - cos a) (+ the kicker lip rise)
+# >= rise_m.
 
 mesh:
-  facet_deg: 0.25                     # fillet and lip facets (SPEC §1: 0.25-0.5 deg)
+  facet_deg: 0.25                     # fillet and lip facets (0.25-0.5 deg; sim.spec refuses more than 0.5)
   width_m: 10.0                       # extrusion width across y
   washboard_points_per_wavelength: 16
 
@@ -31,7 +32,7 @@ profiles:
     lip_radius_m: null, lip_arc_m: null, runup_m: 50.0, gap_m: 15.0, washboard: null}
   tabletop_35_rise7: {profile: tabletop, angle_deg: 35.0, rise_m: 7.0, fillet_radius_m: 10.0,
     lip_radius_m: null, lip_arc_m: null, runup_m: 50.0, gap_m: 15.0, washboard: null}
-  # entry-fillet sensitivity (SPEC §1a: 3 / 5 / 10 m fillets)
+  # entry-fillet sensitivity (3 / 5 / 10 m: on a prototype R_f moved landing pitch strongly)
   tabletop_35_fillet3: {profile: tabletop, angle_deg: 35.0, rise_m: 3.0, fillet_radius_m: 3.0,
     lip_radius_m: null, lip_arc_m: null, runup_m: 50.0, gap_m: 15.0, washboard: null}
   tabletop_35_fillet5: {profile: tabletop, angle_deg: 35.0, rise_m: 3.0, fillet_radius_m: 5.0,

@@ -1,7 +1,7 @@
-# DART-S platform: the PyBullet 4WIDS vehicle (SPEC §1, §1a; paper Sec. IV).
-# SI units and radians unless a key names its unit. A run spec's `vehicle:` mapping is
-# merged over this file key by key (sim.vehicle.load_vehicle). docs/platform.md records
-# where each value comes from and what the calibration measured.
+# DART-S platform: the PyBullet 4WIDS vehicle (paper Sec. IV, Table I; docs/platform.md,
+# vehicle). SI units and radians unless a key names its unit. A run spec's `vehicle:`
+# mapping is merged over this file key by key (sim.vehicle.load_vehicle). docs/platform.md
+# records where each value comes from and what the calibration measured.
 
 mass:
   chassis_kg: 1243.0          # sprung body; 1243 + 4 * (15 + 20) = 1383 kg (paper)
@@ -12,14 +12,14 @@ mass:
 inertia:
   pitch_total_kgm2: 2043.0    # whole vehicle about its COM at neutral static (paper); the
                               #   chassis I_yy is derived so that the assembled car has it
-  chassis_roll_kgm2: 550.0    # chassis I_xx (plausible, SPEC §1: free)
+  chassis_roll_kgm2: 550.0    # chassis I_xx (plausible; not given by the paper, so free)
   chassis_yaw_kgm2: 2200.0    # chassis I_zz
   wheel_spin_kgm2: 1.2        # I_w about the spin axis (paper)
   wheel_transverse_kgm2: 0.7
   hub_kgm2: 0.05
 
 geometry:
-  wheelbase_m: 2.40           # SPEC §1a (≈ 2.39 derived from +8.3/−6.3 cm → +3.5°)
+  wheelbase_m: 2.40           # ≈ 2.39 derived from +8.3/−6.3 cm → +3.5° (Table I); 2.40 meets that static authority
   track_m: 1.56
   wheel_radius_m: 0.36        # paper
   com_height_static_m: 0.60   # whole-vehicle COM above flat ground at neutral static
@@ -28,19 +28,19 @@ geometry:
   chassis_box_offset_z_m: 0.1      # box centre above the chassis COM (underside 0.53 m up)
 
 suspension:
-  spring_rate_npm: 27600.0    # at the wheel: 1.50 Hz ride, static sag 110.5 mm (SPEC §1a)
+  spring_rate_npm: 27600.0    # at the wheel: 1.50 Hz ride, static sag 110.5 mm (plausible ride: 1.2–1.8 Hz)
   damper_rate_nspm: 2100.0    # at the wheel: damping ratio 0.36
   element_length_m: 0.333     # neutral hydro-element reference length L0 (paper)
   stroke_ratio: 0.15          # ρ; the stroke-scaling study selects 0.10 / 0.15 / 0.20
-  motion_ratio: 1.46          # wheel offset = ρ L0 (m_r u + p u²), SPEC §1a
+  motion_ratio: 1.46          # wheel offset = ρ L0 (m_r u + p u²): calibrated to Table I's +8.3/−6.3 cm
   progressive_coeff: 0.20     # p above: +83 mm at u = +1, −63 mm at u = −1 for ρ = 0.15
   slew_per_s: 2.0             # element command rate limit (paper: 0 → 1 in 0.5 s)
   travel_bump_m: -0.15        # joint travel relative to the nominal static position
   travel_droop_m: 0.22
-  stop_zone_m: 0.07           # progressive stops over the last 70 mm of travel (SPEC §1a: 50)
+  stop_zone_m: 0.07           # progressive stops over the last 70 mm of travel (a prototype used 50)
   stop_coeff_npm2: 8.0e+6      # F_stop = c_stop · pen² − d_stop (pen / zone) q̇
   stop_damping_nspm: 5.0e+4    # d_stop: bump-stop damping at full penetration (symmetry, below the explicit limit m_unsprung / dt = 3.5e4..7e4)
-  limit_force_n: 1.0e+7        # hard joint-limit force (SPEC §1)
+  limit_force_n: 1.0e+7        # hard joint-limit force (1e7 is required: a weaker limit silently gives wrong results)
 
 drivetrain:
   drive_torque_max_nm: 350.0      # per-wheel motor plateau in P0 (paper)
@@ -81,7 +81,7 @@ physics:                      # effects beyond the rigid-body car (sim.physics; 
 contact:
   friction: 1.0               # lateral friction on wheels and ground (Bullet multiplies them)
 
-approach:                     # P0 speed controller and decision latch (SPEC §3, paper Sec. III-C)
+approach:                     # P0 speed controller and decision latch (paper Sec. III-C, IV)
   speed_gain_nm_per_mps: 1500.0   # proportional law per wheel
   t_act_s: 2.0
   a_brake_stop_mps2: 6.0
@@ -92,10 +92,10 @@ approach:                     # P0 speed controller and decision latch (SPEC §3
 
 run:
   control_dt_s: 0.01          # 100 Hz control
-  liftoff_steps: 3            # SPEC §3: no wheel contact for ≥ 3 control steps
+  liftoff_steps: 3            # liftoff: no wheel contact for ≥ 3 control steps
   post_contact_window_s: 2.0
 
-controller_defaults:          # defaults for a run spec's controller.params (SPEC §4)
+controller_defaults:          # defaults for a run spec's controller.params (docs/platform.md, controllers)
   preset_u: [1.0, 1.0, -1.0, -1.0]   # nose-up preset, corners fl fr rl rr
   preset_scale: 1.0                  # screening: 0.5 / 0.75 / 1.0
   t_lead_s: 0.35

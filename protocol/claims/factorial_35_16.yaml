@@ -3,7 +3,7 @@
 # Fig. 5(b): +0.417, CI [+0.125, +0.708], p = 0.0625, not significant). Status descriptive:
 # the paper states that the speed-matched boundary (40/13) and timing (11.5 m/s)
 # comparisons define the confirmatory scope and that additional conditions characterize
-# response breadth (Sec. VI), and SPEC §11 marks only those two as confirmatory. The
+# response breadth (Sec. VI), so only those two are confirmatory here. The
 # two-arm rows are descriptive cells.
 family: factorial_35_16
 description: >

@@ -1,5 +1,5 @@
-# Static preset + DART versus DART at 35°/13 m/s. The SPEC §1a prototype saw DART recover
-# every case at this condition, so the direction is not presumed: two-sided.
+# Static preset + DART versus DART at 35°/13 m/s. A prototype of this platform saw DART
+# recover every case at this condition, so the direction is not presumed: two-sided.
 family: post_touchdown
 description: adding the static preset to DART changes post-touchdown success
 study: post_touchdown_35_13

@@ -1,4 +1,4 @@
-# Speed-ladder valley contrasts (paper Sec. V-C, Fig. 4; SPEC section 11): preset-minus-
+# Speed-ladder valley contrasts (paper Sec. V-C, Fig. 4): preset-minus-
 # natural first-contact (landing) pitch, weighted across the speeds of speed_ladder_35.
 # The paper does not state the weights; these are OUR reading of its numbers. With its
 # per-speed medians m10 = +13.20, m11 = +2.85, m11.5 = -1.35, m12 = -3.00, m13 = +13.25 deg:

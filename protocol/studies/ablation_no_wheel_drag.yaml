@@ -1,8 +1,9 @@
-# Physics-option ablation (tracker issue 7 part 1; docs/platform.md "Ablation"): vehicle.yaml physics option `wheel_drag` off, the others on.
+# Physics-option ablation (effects a plain rigid-body car lacks; docs/platform.md, physics
+# options and ablation): vehicle.yaml physics option `wheel_drag` off, the others on.
 # Natural jump and static nose-up preset at 35 deg / 13 and 40 deg / 13 m/s; 2 x 2, standard
 # nuisance. No contrasts: the report's "Physics-option ablation" section prints the median
-# natural takeoff state, mean wheel spin and first-contact pitch per option set and condition,
-# and the difference to ablation_all_on (pipeline/report/sections/ablation.py).
+# natural takeoff state, mean wheel spin and first-contact pitch per option set and
+# condition, and the difference to ablation_all_on (pipeline/report/sections/ablation.py).
 study: ablation_no_wheel_drag
 description: >
   Physics ablation (no_wheel_drag): natural and static nose-up preset at 35 and 40 deg / 13 m/s; 2 sessions x 2 pairs.

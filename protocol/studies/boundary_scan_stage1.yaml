@@ -1,10 +1,10 @@
-# Boundary location, stage 1 (issue 7 §2): where on this platform does DART alone fail
-# and the forced preset + DART recover? A screening scan over ramp angle x entry speed on
-# the 3 m tabletops, DART versus static nose-up preset + DART, post-touchdown criterion.
-# Grid fixed before any scan data: the paper's speeds 13 and 16 m/s, the 8-8.5 m/s band
-# where a prototype of this platform (SPEC §1a) saw DART fail, and 10 m/s between; the
-# paper's 35 and 40 degree faces with 30 and 45 around them. The selection rule picks the
-# located condition; protocol/stage2.lock fixes it with the stage-1 data hash.
+# Boundary location, stage 1 (docs/protocol.md, located conditions): where on this platform
+# does DART alone fail and the forced preset + DART recover? A screening scan over ramp
+# angle x entry speed on the 3 m tabletops, DART versus static nose-up preset + DART,
+# post-touchdown criterion. Grid fixed before any scan data: the paper's speeds 13 and 16
+# m/s, the 8-8.5 m/s band where a prototype of this platform saw DART fail, and 10 m/s
+# between; the paper's 35 and 40 degree faces with 30 and 45 around them. The selection rule
+# picks the located condition; protocol/stage2.lock fixes it with the stage-1 data hash.
 study: boundary_scan_stage1
 description: >
   Stage-1 boundary scan, 4 ramp angles x 5 entry speeds, DART vs static preset + DART,

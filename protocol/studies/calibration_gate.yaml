@@ -1,5 +1,6 @@
 # Calibration of the DART speed gate for selector_execution (paper Sec. III-C, Table I
-# "selector execution"; SPEC §4 "DART speed gate / no-go"). The gate needs a tabulated
+# "selector execution"; docs/platform.md, controllers: the DART speed gate passes,
+# reshapes or refuses). The gate needs a tabulated
 # entry speed where the natural DART jump fails: in calibration_full (21 points, 20-45 deg
 # at 10-16.5 m/s) DART lands every run, so no row of it would refuse. A full-profile
 # boundary scan of an earlier commit showed DART failing at 40-45 deg / 8-8.5 m/s, but

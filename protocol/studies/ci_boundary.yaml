@@ -1,10 +1,10 @@
-# CI: a 2 x 2 boundary-location scan (issue 7 §2, stage 1) on the ci jump geometry (1 m
-# rise, 5 m fillet): 20° and 25° faces at 7.5 and 8.5 m/s, DART versus static preset +
-# DART, so the workflow tests build boundary.parquet, apply the preregistered selection
-# rule and write the stage-2 lock. The thresholds admit every point (the ci jump is too
-# small for DART to fail), so the rule always chooses one (largest gap, then lowest
-# speed and angle) and ci_stage2 runs a located condition; the "no boundary found" branch
-# is the default profile's and the unit tests'.
+# CI: a 2 x 2 boundary-location scan (stage 1; docs/protocol.md, located conditions) on the
+# ci jump geometry (1 m rise, 5 m fillet): 20° and 25° faces at 7.5 and 8.5 m/s, DART versus
+# static preset + DART, so the workflow tests build boundary.parquet, apply the
+# preregistered selection rule and write the stage-2 lock. The thresholds admit every point
+# (the ci jump is too small for DART to fail), so the rule always chooses one (largest gap,
+# then lowest speed and angle) and ci_stage2 runs a located condition; the "no boundary
+# found" branch is the default profile's and the unit tests'.
 study: ci_boundary
 description: boundary scan, 2 angles x 2 speeds, DART vs static preset + DART, 2 x 1 pair
 seed: 9021

@@ -1,5 +1,6 @@
 # CI: a three-speed ladder on the ci jump (20°, 1 m rise, 5 m fillet), natural versus
-# static preset, with the timing-valley rule (issue 7 §2, stage 1 of the ladder): the
+# static preset, with the timing-valley rule (stage 1 of the ladder;
+# docs/protocol.md, located conditions): the
 # speed where the preset's first-contact pitch effect is most negative, or none.
 study: ci_ladder
 description: speed ladder 7.5 / 8 / 8.5 m/s, natural vs static preset, 2 x 1 pair

@@ -1,4 +1,4 @@
-# Cross-geometry at 13 m/s (SPEC section 11, paper Fig. 3, N >= 30 per condition): natural,
+# Cross-geometry at 13 m/s (paper Sec. V-B, Fig. 3, N >= 30 per condition): natural,
 # static nose-up preset and the same-hardware torque-bias baseline (fore/aft drive split on the
 # ramp face, vehicle.yaml torque_split_front) over five tabletop angles 20/25/30/35/40 deg
 # (the paper does not list its five angles; these are the terrain.yaml tabletops it names or

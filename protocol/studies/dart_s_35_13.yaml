@@ -1,6 +1,7 @@
-# DART-S versus DART at the 35° tabletop, 13 m/s, post-touchdown criterion (SPEC §11
-# boundary studies; here at the default profile's 35°/13 point). The selector arm embeds
-# the tables of calibration_tabletop, whose sessions are disjoint from these.
+# DART-S versus DART at the 35° tabletop, 13 m/s, post-touchdown criterion (as in the
+# paper's boundary studies, Sec. V-A; here at the default profile's 35°/13 point). The
+# selector arm embeds the tables of calibration_tabletop, whose sessions are disjoint from
+# these.
 study: dart_s_35_13
 description: >
   35 deg tabletop fillet ramp, 3 m rise, 13 m/s: DART (neutral ground action) versus DART-S

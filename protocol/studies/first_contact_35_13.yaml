@@ -1,5 +1,5 @@
-# Natural vs static nose-up preset at the 35° tabletop, 13 m/s (SPEC §11 cross-geometry
-# point; paper Fig. 3): does the preset raise takeoff and first-contact pitch?
+# Natural vs static nose-up preset at the 35° tabletop, 13 m/s (a cross-geometry
+# point; paper Sec. V-B, Fig. 3): does the preset raise takeoff and first-contact pitch?
 study: first_contact_35_13
 description: >
   35 deg tabletop fillet ramp, 3 m rise, 13 m/s: neutral (natural jump, no airborne

@@ -1,4 +1,4 @@
-# 35 deg tabletop speed ladder (SPEC section 11, paper Fig. 4: 10/11/11.5/12/13 m/s, 30 pairs
+# 35 deg tabletop speed ladder (paper Sec. V-C, Fig. 4: 10/11/11.5/12/13 m/s, 30 pairs
 # each): natural versus static nose-up preset, 10 x 3 per speed. The paper's prespecified
 # valley contrasts (global and local: weighted sums of the per-speed preset effects) are the
 # condition-weighted contrasts of claims/speed_ladder_valley.yaml; the per-speed rows are in
@@ -12,9 +12,10 @@ sessions: 10
 pairs_per_session: 3
 timeout_s: 30.0
 physics_dt_s: 0.001
-# Stage 1 of the timing valley (issue 7 §2): the ladder speed where the preset's effect on
-# first-contact (landing) pitch is most negative locates the second condition of
-# timing_11_5 (protocol/stage2.lock); no negative effect is a legitimate outcome.
+# Stage 1 of the timing valley (docs/protocol.md, located conditions): the ladder speed
+# where the preset's effect on first-contact (landing) pitch is most negative locates the
+# second condition of timing_11_5 (protocol/stage2.lock); no negative effect is a legitimate
+# outcome.
 boundary:
   baseline_arm: natural
   treatment_arm: preset

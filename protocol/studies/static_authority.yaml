@@ -1,4 +1,4 @@
-# Static authority on flat ground (SPEC §11, paper Table I): the car settles in place
+# Static authority on flat ground (paper Table I): the car settles in place
 # (entry speed 0) under each preset; descriptive (ride height and static pitch per arm).
 study: static_authority
 description: >

@@ -1,4 +1,4 @@
-# Stroke scaling (SPEC section 11, paper Table I: rho = 10/15/20 %, N = 30): natural versus the
+# Stroke scaling (paper Table I: rho = 10/15/20 %, N = 30): natural versus the
 # static nose-up preset at rho = 20 % (vehicle override), 20 deg tabletop, 13 m/s. The paper
 # states no condition for the stroke rows; its nominal Delta_land of +7.4 deg is the 20 deg
 # both-ends value of the same table, so the stroke and robustness studies use 20 deg / 13 m/s.

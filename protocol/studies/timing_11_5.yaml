@@ -2,9 +2,9 @@
 # 23/24 vs 0/24 for the static preset under the post-touchdown criterion, Holm p = 0.0156 =
 # 2 x 2/2^8, i.e. a family of two two-sided contrasts; the 0.15 s action 0/24, descriptive).
 # The paper's "timing intervention" is the ground action alone (Sec. V-C studies the presets
-# before the selector), so the arms fly without airborne control. Stage 2 (issue 7 §2): the
-# same arms at the valley speed the ladder speed_ladder_35 locates (protocol/stage2.lock).
-# 8 x 3 per condition.
+# before the selector), so the arms fly without airborne control. Stage 2 (docs/protocol.md,
+# located conditions): the same arms at the valley speed the ladder speed_ladder_35 locates
+# (protocol/stage2.lock). 8 x 3 per condition.
 study: timing_11_5
 description: >
   35 deg tabletop, 11.5 m/s: static preset, timed 0.35 s, timed 0.15 s, post-touchdown; 8 sessions x 3 pairs.
