@@ -1,12 +1,12 @@
 """The statistics, counts and gates of an effects row over independent terms: the
 conditions of a condition-weighted contrast (:mod:`analysis.condition_contrasts`) or the
 (study, condition) terms of a cross-study contrast (:mod:`analysis.cross_study`);
-docs/statistics.md §9.
+docs/statistics.md, contrasts across conditions.
 
 Input: per term, the paired runs of its two arms (:func:`analysis._pairing.pair_runs`,
 arm A first; time-base exclusion counted) and its weight. Within every term d = y_A − y_B
 per pair; the row's effect, interval, test and LOSO are those of
-:func:`analysis.across.across_contrast`. Gates (docs/statistics.md §6) over the analysis
+:func:`analysis.across.across_contrast`. Gates (docs/statistics.md, contrasts) over the analysis
 sets of all terms: speed match in every term (``speed_diff_mps`` is the per-term θ̂_v of
 largest magnitude, so the gate passes when every term passes), time-base exclusions
 counted over all terms, LOSO of :func:`analysis.across.contrast_loso`, complete windows

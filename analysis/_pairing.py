@@ -2,7 +2,7 @@
 that fail the time-base check are excluded and counted) for the contrast and ladder rows of
 ``analysis.contrasts`` and the condition-weighted rows of ``analysis.condition_contrasts``.
 
-Rows of the run table (docs/interfaces.md §4) are paired by ``(condition, session,
+Rows of the run table (docs/interfaces.md, run table) are paired by ``(condition, session,
 pair)``; within a condition each pair must hold exactly one run of every arm. A missing
 arm or a duplicated run is a ValueError naming the pairs -- never a silent drop. The only
 exclusion is the time-base gate: a pair in which any run has ``timebase_ok == False``

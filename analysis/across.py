@@ -3,7 +3,7 @@ ladder's valley contrasts, global and local, Holm-adjusted one-sided Wilcoxon; p
 Fig. 4)
 or (study, condition) cells of several studies (paper Sec. V-C, Table I: stroke-scaling
 monotonicity, robustness versus nominal). Definitions and the reasons for them:
-docs/statistics.md §9.
+docs/statistics.md, contrasts across conditions.
 
 Data: per term t, paired differences d_{t,sr} (arm A − arm B of that term) in sessions s;
 the sessions of different terms are different sessions, drawn independently (seeds per
@@ -118,7 +118,7 @@ def contrast_effect(by_term: Mapping[str, SessionEffect], weights: Mapping) -> f
 def _snap_ties(values: np.ndarray) -> np.ndarray:
     """Values within TIE_RTOL · Σ|v| of zero become 0 and magnitudes within that distance
     of each other become equal (the smallest of the run), so that a zero or a tie of exact
-    arithmetic is one in floats too (the sign-flip rule of docs/statistics.md §2)."""
+    arithmetic is one in floats too (the sign-flip rule of docs/statistics.md, sign-flip test)."""
     tol = TIE_RTOL * math.fsum(np.abs(values))
     mag = np.abs(values)
     mag[mag <= tol] = 0.0

@@ -30,7 +30,7 @@ from ._pairing import pair_runs
 
 @dataclass(frozen=True)
 class ConditionContrastSpec:
-    """One prespecified condition-weighted contrast (docs/interfaces.md §5).
+    """One prespecified condition-weighted contrast (docs/interfaces.md, contrast spec).
 
     ``conditions`` is a tuple of (condition, w_c) in spec order; the within-pair
     difference is ``arm_a`` − ``arm_b``. ``condition`` is None (there is no single one);

@@ -61,7 +61,7 @@ from .stats import (
 # ------------------------------------------------------------------ specs
 @dataclass(frozen=True)
 class ContrastSpec:
-    """One prespecified contrast (docs/interfaces.md §5).
+    """One prespecified contrast (docs/interfaces.md, contrast spec).
 
     Either two arms (``arm_a`` − ``arm_b``) or ``weights``, a mapping arm → coefficient
     summing to zero, for contrasts of more than two arms of one condition (the paper's
@@ -312,10 +312,10 @@ def contrast_table(runs: pd.DataFrame, contrasts: Iterable, alpha: float = 0.05,
     session tuples.
 
     ``not_run`` maps contrast ids to the reason they have no data by design (a located
-    condition whose stage 1 found no point, docs/pipeline.md §6b): such a contrast is not
-    evaluated; its row has no statistics, ``gates_pass`` False, ``note`` "not run:
-    <reason>", and it counts in its family's Holm adjustment with p = 1, so the family
-    size stays the prespecified one.
+    condition whose stage 1 found no point, docs/protocol.md, located conditions): such a
+    contrast is not evaluated; its row has no statistics, ``gates_pass`` False, ``note``
+    "not run: <reason>", and it counts in its family's Holm adjustment with p = 1, so the
+    family size stays the prespecified one.
     """
     specs = _parse_specs(contrasts, _parse_contrast)
     alpha = _check_alpha(alpha)

@@ -1,7 +1,7 @@
 """Cross-study contrasts: a weighted sum over (study, condition) terms of each term's arm
 difference (paper Sec. V-C, Table I: stroke-scaling monotonicity and robustness versus
-nominal, where each variant is its own study; docs/interfaces.md §5, docs/statistics.md
-§9 "Across studies").
+nominal, where each variant is its own study; docs/interfaces.md, contrast spec;
+docs/statistics.md, "Across studies").
 
 A spec gives ``terms``, each ``{study, condition, arm_a, arm_b, weight}`` (at least two
 terms over at least two studies, one per (study, condition), nonzero weights summing to
@@ -53,7 +53,7 @@ class Term:
 
 @dataclass(frozen=True)
 class CrossStudySpec:
-    """One prespecified cross-study contrast (docs/interfaces.md §5); ``terms`` in spec
+    """One prespecified cross-study contrast (docs/interfaces.md, contrast spec); ``terms`` in spec
     order."""
 
     id: str
@@ -117,7 +117,7 @@ def _parse_terms(raw, cid: str) -> tuple[Term, ...]:
 def evaluate(runs: Mapping[str, pd.DataFrame], spec: CrossStudySpec, n_resamples: int,
              seed) -> dict:
     """The effects row of one cross-study contrast from the run tables of its studies
-    (``runs``: study → run table, docs/interfaces.md §4; module docstring)."""
+    (``runs``: study → run table, docs/interfaces.md, run table; module docstring)."""
     missing = [s for s in spec.studies if s not in runs]
     if missing:
         raise ValueError(f"contrast {spec.id}: no run table for study/studies {missing}")

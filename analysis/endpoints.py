@@ -2,9 +2,10 @@
 criterion", "post-touchdown criterion", time-base check, peak deceleration, hard-limit
 audit; Sec. V lift-off window).
 
-Input: one run's trace (docs/interfaces.md §2 columns, one row per 10 ms control step)
-and its run record (§3, a mapping or a pandas Series). Output of :func:`run_endpoints`:
-a dict with the run-table endpoint columns of docs/interfaces.md §4.
+Input: one run's trace (docs/interfaces.md, run output columns, one row per 10 ms control
+step) and its run record (docs/interfaces.md, session spec; a mapping or a pandas Series).
+Output of :func:`run_endpoints`: a dict with the run-table endpoint columns of
+docs/interfaces.md, run table.
 
 Event indices (control steps, 0-based; definitions in docs/statistics.md):
 
@@ -49,7 +50,7 @@ REQUIRED_TRACE_COLUMNS = (
 )
 REQUIRED_RECORD_KEYS = ("complete", "face_start_x_m")
 
-#: Endpoint columns returned by :func:`run_endpoints` (docs/interfaces.md §4), in order.
+#: Endpoint columns returned by :func:`run_endpoints` (docs/interfaces.md, run table), in order.
 ENDPOINT_COLUMNS = (
     "liftoff", "first_contact_ok", "post_touchdown_ok", "window_complete", "tumble",
     "first_contact_pitch_rad", "first_contact_roll_rad", "first_contact_t_s",
@@ -301,7 +302,7 @@ def run_endpoints(trace: pd.DataFrame, record, params=None) -> dict:
     Parameters
     ----------
     trace
-        The run's trace (docs/interfaces.md §2), rows in time order. None or an empty
+        The run's trace (docs/interfaces.md, run output), rows in time order. None or an empty
         frame (a run that left no trace row) gives :func:`empty_trace_endpoints`.
     record
         The run record (mapping or Series) with at least ``complete`` and

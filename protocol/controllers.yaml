@@ -1,8 +1,8 @@
-# Named controllers (the run spec's `controller`, docs/interfaces.md §1), schema
+# Named controllers (the run spec's `controller`, docs/interfaces.md, run spec), schema
 # controllers.schema.yaml. params are merged over vehicle.yaml controller_defaults by sim;
 # an arm's params are deep-merged over the controller's. A selector's params.selector is
 # completed by the pipeline with the profile class and the calibration tables of the
-# study's calibration (docs/pipeline.md §1, docs/selector.md §6).
+# study's calibration (docs/protocol.md, protocol format; docs/selector.md, selector in the run loop).
 controllers:
   neutral:
     description: u = 0, wheels coast in the air (natural jump)

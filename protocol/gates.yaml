@@ -1,4 +1,4 @@
-# Integrity gate sets a contrast names (docs/interfaces.md §5), schema gates.schema.yaml.
+# Integrity gate sets a contrast names (docs/interfaces.md, contrast spec), schema gates.schema.yaml.
 gate_sets:
   confirmatory:              # every gate the paper requires of confirmatory evidence
     speed_match_tol_mps: 0.1

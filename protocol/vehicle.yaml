@@ -109,4 +109,4 @@ controller_defaults:          # defaults for a run spec's controller.params (doc
                                      #   (overrides airborne_u there); null: none
   dart_gain_nm_per_radps: 3000.0     # K per wheel
   dart_t_min_s: 0.2
-  gate_table: null                   # DART speed gate baseline table (docs/interfaces.md §1)
+  gate_table: null                   # DART speed gate baseline table (docs/interfaces.md, run spec)

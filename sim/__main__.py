@@ -1,7 +1,7 @@
 """``python -m sim SESSION.json --runs RUNS.parquet --trace TRACE.parquet``.
 
 Runs every run of the session in order in one PyBullet connection and writes the run
-records and traces (docs/interfaces.md §3).  Every run spec is validated before the first
+records and traces (docs/interfaces.md, session spec).  Every run spec is validated before the first
 run: bad input exits with status 2 and the field path; a run that blows up is recorded
 with ``complete=false`` and the session carries on.
 """

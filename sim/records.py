@@ -1,4 +1,4 @@
-"""Run records of a session (docs/interfaces.md §3).
+"""Run records of a session (docs/interfaces.md, session spec).
 
 ``RUNS.parquet`` has one row per run (run_id, meta fields, ``nuisance_*``, target speed,
 controller names, every event); ``TRACE.parquet`` concatenates the traces behind a
@@ -35,10 +35,10 @@ def run_record(run: Run, spec: RunSpec) -> dict:
 
 
 def decision_row(record: Mapping) -> dict | None:
-    """One row of decisions.parquet from a run record or ``Run.events`` (docs/selector.md
-    §6): ``run_id`` (if present) and every ``selector_<key>`` item as ``<key>``
-    (the decision record, then ``realized_*``); None for a run without a selector request
-    (a fixed action, or a speed-gate refusal before the selector was asked)."""
+    """One row of decisions.parquet from a run record or ``Run.events`` (docs/selector.md,
+    selector in the run loop): ``run_id`` (if present) and every ``selector_<key>`` item as
+    ``<key>`` (the decision record, then ``realized_*``); None for a run without a selector
+    request (a fixed action, or a speed-gate refusal before the selector was asked)."""
     action = record.get(f"{SELECTOR_PREFIX}action")
     if not isinstance(action, str):
         return None

@@ -53,7 +53,7 @@ from sim.world import State, World
 
 @dataclass
 class Run:
-    """Result of one run (docs/interfaces.md §2)."""
+    """Result of one run (docs/interfaces.md, run output)."""
 
     run_id: str
     spec: dict

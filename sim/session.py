@@ -44,6 +44,6 @@ class Session:
 
 
 def simulate(spec: Mapping) -> Run:
-    """Run one spec in a fresh connection (docs/interfaces.md §2)."""
+    """Run one spec in a fresh connection (docs/interfaces.md, run output)."""
     with Session() as session:
         return session.run(spec)

@@ -1,10 +1,10 @@
-"""Run-spec validation (docs/interfaces.md §1).
+"""Run-spec validation (docs/interfaces.md, run spec).
 
 ``parse_run_spec`` turns the JSON mapping into a ``RunSpec`` or raises ``ValueError``
 naming the field path (``controller.action``, ``terrain.rise_m``, ...) and the rule.
 With ``controller.action: selector``, ``controller.params.selector`` (its embedded CalMap,
 outcome and baseline tables included) becomes a ``latch.SelectorConfig``
-(docs/selector.md §6).
+(docs/selector.md, selector in the run loop).
 """
 
 from __future__ import annotations
@@ -208,7 +208,8 @@ def _built(where: str, build):
 
 
 def _selector(raw, vehicle: Vehicle, where: str) -> SelectorConfig:
-    """``controller.params.selector`` → SelectorConfig (docs/selector.md §6)."""
+    """``controller.params.selector`` → SelectorConfig (docs/selector.md, selector in the run
+    loop)."""
     raw = _mapping(raw, where)
     _unknown(raw, (*SELECTOR_REQUIRED, *SELECTOR_OPTIONAL), where)
     for key in SELECTOR_REQUIRED:

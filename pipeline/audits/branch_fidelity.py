@@ -16,9 +16,9 @@ conditions, not the data) and the audited selector's bounds δα, δv:
 - ``calibration_point``: every point itself;
 - ``interpolation``: per class and designed angle, the midpoint in speed of every two
   adjacent calibrated speeds. No midway-angle query: the baseline does not interpolate
-  across ramp geometries (docs/selector.md §5) and a midway angle of the 5° grid has two
-  equally near calibrated angles, so it is a fallback by construction, not an
-  interpolation;
+  across ramp geometries (docs/selector.md, baseline prediction table) and a midway angle of
+  the 5° grid has two equally near calibrated angles, so it is a fallback by construction,
+  not an interpolation;
 - ``boundary``: for every point on an edge of its class's support box (the angle and speed
   ranges of the class's points) and each such edge with a positive bound and a
   non-degenerate range, the point moved inward across that edge by ``boundary_inset`` x

@@ -2,15 +2,15 @@
 III-C; docs/selector.md, selector and branch-fidelity audit).
 
 The selector branch-fidelity audit (pipeline/audits/branch_fidelity.py) compares what the selector
-does (``latch.decide``) with what this module says it should do. The statement below is
-OUR formalisation of the paper's prose ("a preset is deployment-eligible only where local
+does (``latch.decide``) with what this module says it should do. The statement below is OUR
+formalisation of the paper's prose ("a preset is deployment-eligible only where local
 outcome evidence is available and the operational interval transition holds; the selector
 evaluates the four corners of declared ramp-angle and speed error bounds, every corner must
 select the same action, CalMap must provide support within the ramp-profile class, and
-outcome evidence must be within its calibrated radius; otherwise it abstains to DART"),
-with the choices docs/selector.md records (the nominal point is checked with the corners,
-§4; no selection without a natural-state prediction, §6; a rough run-up abstains, §4). The
-paper defines no audit and no expected-branch rule.
+outcome evidence must be within its calibrated radius; otherwise it abstains to DART"), with
+the choices docs/selector.md records (the nominal point is checked with the corners; no
+selection without a natural-state prediction; a rough run-up abstains). The paper defines no
+audit and no expected-branch rule.
 
 A query is a latch estimate (α̂ deg, v̂ m/s) of profile class k with the audited selector's
 bounds δα, δv, lip radius R (∞ on a tabletop) and roughness flag. Its *box* is the nominal
@@ -43,13 +43,13 @@ safeguard is strict as stated. The **specified branch**, first match:
 - otherwise two presets are deployable at one point and only a preference between presets
   decides, which the paper does not state → ``undecided`` (``preset_preference``).
 
-The quantities behind 4 are the tables' own interpolants and F_int's definition: the
-natural state is ``BaselineTable.predict`` (linear in speed along the calibrated angle,
-docs/selector.md §5), the shift ``CalMap.query`` (inverse-distance weighting, §2), and
-membership the interval LP ``reach.interval_reachable`` with budgets from
-``reach.wheel_budgets`` (§1). Everything else (support, radii, evidence, baseline support,
-the box and the branch rule) is restated here from the rows; nothing calls the selector's
-decision code (``selector.select``, ``latch.decide``).
+The quantities behind 4 are the tables' own interpolants and F_int's definition: the natural
+state is ``BaselineTable.predict`` (linear in speed along the calibrated angle,
+docs/selector.md, baseline prediction table), the shift ``CalMap.query`` (inverse-distance
+weighting), and membership the interval LP ``reach.interval_reachable`` with budgets from
+``reach.wheel_budgets`` (docs/platform.md, reachability). Everything else (support, radii,
+evidence, baseline support, the box and the branch rule) is restated here from the rows;
+nothing calls the selector's decision code (``selector.select``, ``latch.decide``).
 """
 
 import math

@@ -89,8 +89,8 @@ class AuditPoint:
 
 @dataclass(frozen=True)
 class QueryDecision:
-    """What one query decided: the ground action id, the branch (``preset`` /
-    ``fallback`` / ``forced``) and the selector's reason code (docs/selector.md §4, §6)."""
+    """What one query decided: the ground action id, the branch (``preset`` / ``fallback`` /
+    ``forced``) and the selector's reason code (docs/selector.md, selector and run loop)."""
 
     action: str
     branch: str

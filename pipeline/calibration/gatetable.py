@@ -8,7 +8,7 @@ study's DART arm
 (neutral ground action + DART airborne, ``action`` neutral): ``k_dart`` of ``n_dart`` runs
 land, and the point is ``feasible`` iff k_dart / n_dart >= ``min_success_rate`` (the
 natural DART jump lands there often enough). A run lands iff ``post_touchdown_ok`` (the
-attitude criterion of the outcome table, docs/selector.md §3) and, when the rule gives
+attitude criterion of the outcome table, docs/selector.md, outcome table) and, when the rule gives
 ``max_landing_pitch_error_deg``, |first-contact pitch - landing-surface pitch| is within it
 (the terrain-matched landing pitch DART tracks, paper Sec. III-C). The paper states
 neither threshold: both are ours, declared in the study's ``calibration.gate_rule``, and

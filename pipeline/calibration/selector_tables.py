@@ -1,5 +1,6 @@
-"""Calibration tables: calmap.parquet, outcome.parquet and baseline.parquet of a
-calibration study, from its run table (docs/selector.md sections 2, 3, 5 and 7).
+"""Calibration tables: calmap.parquet, outcome.parquet and baseline.parquet of a calibration
+study, from its run table (docs/selector.md, CalMap, outcome table, baseline table and
+calibration).
 
 A calibration point is (ramp-profile class, designed ramp angle in degrees, commanded entry
 speed in m/s): the class of the condition's terrain profile (the study's
@@ -59,8 +60,8 @@ def build(protocol, study_id: str, runs: pd.DataFrame, table: str) -> pd.DataFra
     """One calibration table (``TABLES``) from the calibration runs of ``calibration_runs``.
 
     CalMap and baseline are built with their default query parameters (a query's support
-    comes from the run spec, docs/selector.md section 6); the outcome table with the study's
-    ``calibration.outcome_rule``, which travels in its rows.
+    comes from the run spec, docs/selector.md, selector in the run loop); the outcome table
+    with the study's ``calibration.outcome_rule``, which travels in its rows.
     """
     from sim.control.baseline import BaselineTable
     from sim.control.calmap import CalMap

@@ -41,7 +41,7 @@ def find(protocol, study: str, condition: str, session: int, pair: int) -> dict:
 
 def recorded_events(row: dict, events: list[str]) -> dict:
     """The recorded value of each event in a run-table row (an event whose name an
-    endpoint column took is kept as ``sim_<name>``, docs/pipeline.md §6)."""
+    endpoint column took is kept as ``sim_<name>``, docs/interfaces.md, Parquet outputs)."""
     return {k: row[f"sim_{k}"] if f"sim_{k}" in row else row[k] for k in events if
             k in row or f"sim_{k}" in row}
 

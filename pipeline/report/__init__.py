@@ -15,7 +15,8 @@ the profile (the report is generated, never hand-edited). Modules, one job each:
   (docs/platform.md, physics options);
 - :mod:`~pipeline.report.sections.ballistic`: the ballistic estimate of the preset shift
   (paper Sec. V);
-- :mod:`~pipeline.report.sections.decisions`: the selector-decisions summary (docs/selector.md §4);
+- :mod:`~pipeline.report.sections.decisions`: the selector-decisions summary
+  (docs/selector.md, selector);
 - :mod:`~pipeline.report.render.figure_data`: what each figure plots, as pure functions;
 - :mod:`~pipeline.report.render.figures`: the figure registry and drawing (paper Figs. 3-6);
 - :mod:`~pipeline.report.sections.claims`: the paper-claims table and its verdict rule;

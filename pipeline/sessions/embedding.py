@@ -1,6 +1,7 @@
 """What a calibrated study takes from its calibration: the frozen tables, their hashes, the
-``controller.params.selector`` of a selector arm's run spec (docs/selector.md section 6)
-and the ``controller.params.gate_table`` of a speed-gated arm's (``pipeline.gatetable``).
+``controller.params.selector`` of a selector arm's run spec (docs/selector.md, selector in
+the run loop) and the ``controller.params.gate_table`` of a speed-gated arm's
+(``pipeline.gatetable``).
 
 The tables are read from ``results/<calibration study>/<table>.parquet`` (refused if made
 under another protocol hash): calmap, outcome and baseline if the study has a selector arm,

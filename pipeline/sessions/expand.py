@@ -1,4 +1,4 @@
-"""Design expansion: the session spec (docs/interfaces.md section 3) of one session."""
+"""Design expansion: the session spec (docs/interfaces.md, session spec) of one session."""
 
 from typing import Any
 

@@ -12,7 +12,7 @@
 # median of per-pair contrast values rather than the contrast of medians; its global
 # p = 1.86e-9 is 2 x 2^-30, the Holm factor 2 times the smallest exact Wilcoxon p over 30
 # pair-level values, so it paired pair k of one speed with pair k of the others.
-# Our statistic (docs/statistics.md section 9): effect sum of w_c x session-equal effect of
+# Our statistic (docs/statistics.md, contrasts across conditions): effect sum of w_c x session-equal effect of
 # speed c, per-speed two-level cluster bootstrap (speeds independent), exact one-sided
 # Wilcoxon signed-rank over the 10 session tuples (session j of every speed), which is
 # exact under H0: effect = 0 without assuming the per-speed effects; smallest attainable

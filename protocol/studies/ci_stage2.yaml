@@ -1,4 +1,4 @@
-# CI: stage 2 of boundary location (docs/pipeline.md §6b): a fixed condition and two
+# CI: stage 2 of boundary location (docs/protocol.md, located conditions): a fixed condition and two
 # located ones, from the grid scan ci_boundary and from the ladder ci_ladder; their
 # sessions exist only after the stage-1 checkpoint has written protocol/stage2.lock.
 study: ci_stage2

@@ -2,7 +2,7 @@
 # 2/24, descriptive because of speed dispersion): DART-S versus DART at 35 deg / 10.5 and
 # 35 deg / 14 m/s, between the calibration speeds 10 / 11 and 13.5 / 14.5 of calibration_full
 # (not calibration points themselves). Held out in speed only: the baseline table does not
-# interpolate across angles (docs/selector.md section 5: angle within angle_tol_deg = 2.5 deg
+# interpolate across angles (docs/selector.md, baseline prediction table: angle within angle_tol_deg = 2.5 deg
 # of a calibrated angle), and a sample session at 37.5 deg / 13 m/s abstained with
 # baseline_unsupported on every request. 8 x 3.
 study: held_out_interpolation

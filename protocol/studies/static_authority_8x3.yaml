@@ -1,7 +1,7 @@
 # Static authority on flat ground at the paper's design (Sec. V-B, Table I: every
 # condition 8 sessions x 3 paired repetitions). Descriptive: the report computes ride height
-# and static pitch per arm from the settle traces (docs/pipeline.md section 6a); no run-table
-# endpoint exists for a contrast (docs/pipeline.md section 10).
+# and static pitch per arm from the settle traces (docs/pipeline.md, report); no run-table
+# endpoint exists for a contrast (docs/pipeline.md, gaps).
 study: static_authority_8x3
 description: >
   Neutral, nose-up, nose-down, full lift and full drop settled on flat ground; 8 sessions x 3 pairs.

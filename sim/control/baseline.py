@@ -37,7 +37,7 @@ VALUE_SOURCES = {
     "flight_time_s": "flight_time_s",
     "theta_surf_rad": "theta_surf_rad",
 }
-"""Baseline value column ← run-table column (docs/interfaces.md §4, §2)."""
+"""Baseline value column ← run-table column (docs/interfaces.md, run table, run output)."""
 VALUE_COLUMNS = tuple(VALUE_SOURCES)
 TABLE_COLUMNS = (*POINT_KEYS, "n_runs", *VALUE_COLUMNS)
 """Columns of :meth:`BaselineTable.to_frame` (baseline.parquet) and of the embedded

@@ -33,7 +33,7 @@ SHIFT_SOURCES = {
     "d_omega0_radps": "takeoff_pitch_rate_radps",
     "d_wheel_mean_radps": "takeoff_wheel_speed_mean_radps",
 }
-"""CalMap shift column ← run-table takeoff-state column (docs/interfaces.md §4)."""
+"""CalMap shift column ← run-table takeoff-state column (docs/interfaces.md, run table)."""
 TABLE_COLUMNS = ("profile_class", "action", "angle_deg", "speed_mps", "n_pairs",
                  *SHIFT_SOURCES)
 """Columns of :meth:`CalMap.to_frame` (calmap.parquet)."""

@@ -1,5 +1,5 @@
 """The decision latch: the single seam where the ground action is chosen (paper Sec.
-III-A, III-C; docs/platform.md, run phases; docs/selector.md, the selector in the run loop).
+III-A, III-C; docs/platform.md, run phases; docs/selector.md, selector in the run loop).
 
 ``choose_ground_action`` is called exactly once per run, at d_latch before the lip, with
 the latch state. The fixed actions ignore the state. ``selector`` is DART-S (paper
@@ -10,7 +10,7 @@ discrete action (neutral / static / timed) through the same ``GROUND_ACTIONS`` e
 arm uses; its decision record travels in ``GroundAction.record``. ``latch_events`` and
 ``liftoff_events`` turn records into ``Run.events`` items (``action_<key>`` for a plain
 record, ``selector_<key>`` and ``selector_realized_*`` for the selector;
-docs/selector.md §6).
+docs/selector.md, selector in the run loop).
 """
 
 from __future__ import annotations
@@ -75,10 +75,11 @@ class MeasuredTakeoff:
 
 @dataclass(frozen=True, eq=False)
 class SelectorConfig:
-    """``controller.params.selector`` as validated by sim.spec (docs/selector.md §6):
-    selector parameters, the CalMap/outcome key ``profile_class``, the uncertainty bounds
-    δα (deg) and δv (m/s), the three tables, and the input-estimate offsets (deg, m/s)
-    added to the latch's ramp angle and speed (perturbation audit; 0 otherwise)."""
+    """``controller.params.selector`` as validated by sim.spec (docs/selector.md, selector
+    in the run loop): selector parameters, the CalMap/outcome key ``profile_class``, the
+    uncertainty bounds δα (deg) and δv (m/s), the three tables, and the input-estimate
+    offsets (deg, m/s) added to the latch's ramp angle and speed (perturbation audit; 0
+    otherwise)."""
 
     params: SelectorParams
     profile_class: str

@@ -20,7 +20,7 @@ import pandas as pd
 from sim.control.calmap import SupportScales, paired_with_neutral
 
 ENDPOINT = "post_touchdown_ok"
-"""Run-table endpoint the evidence counts (docs/interfaces.md §4)."""
+"""Run-table endpoint the evidence counts (docs/interfaces.md, run table)."""
 TABLE_COLUMNS = ("profile_class", "action", "angle_deg", "speed_mps",
                  "k_preset", "n_preset", "k_dart", "n_dart", "eligible",
                  "rule_min_success_difference", "rule_min_preset_rate")

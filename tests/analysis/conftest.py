@@ -92,7 +92,7 @@ def synthetic_trace(*, n_ground=120, face_step=100, front_leaves=3, vz0=6.0,
 
 
 def record(complete=True, face_start_x_m=0.0, **extra):
-    """A minimal run record (docs/interfaces.md §2 events)."""
+    """A minimal run record (docs/interfaces.md, run output events)."""
     return {"complete": complete, "reason": "ok" if complete else "nan",
             "face_start_x_m": face_start_x_m, **extra}
 

@@ -1,7 +1,7 @@
-"""Contrasts across independent terms (analysis.across; docs/statistics.md §9):
-estimate, session tuples and their exact Wilcoxon test against scipy and the committed
-reference values, the per-condition two-level bootstrap against its known moments and
-scipy.stats.bootstrap, and the LOSO check."""
+"""Contrasts across independent terms (analysis.across; docs/statistics.md, contrasts across
+conditions): estimate, session tuples and their exact Wilcoxon test against scipy and the
+committed reference values, the per-condition two-level bootstrap against its known moments
+and scipy.stats.bootstrap, and the LOSO check."""
 
 from __future__ import annotations
 

@@ -1,6 +1,7 @@
-"""Condition-weighted rows of analysis.contrasts.contrast_table (docs/statistics.md §9,
-docs/interfaces.md §5): values against the per-condition rows and scipy, Holm within the
-family, gates over every condition, validation messages naming the field."""
+"""Condition-weighted rows of analysis.contrasts.contrast_table (docs/statistics.md,
+contrasts across conditions; docs/interfaces.md, contrast spec): values against the
+per-condition rows and scipy, Holm within the family, gates over every condition, validation
+messages naming the field."""
 
 from __future__ import annotations
 

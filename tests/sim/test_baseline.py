@@ -1,4 +1,5 @@
-"""Baseline prediction table (sim/control/baseline.py; docs/selector.md §5)."""
+"""Baseline prediction table (sim/control/baseline.py; docs/selector.md, baseline
+prediction table)."""
 
 from __future__ import annotations
 

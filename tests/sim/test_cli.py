@@ -1,4 +1,4 @@
-"""``python -m sim`` on a two-run session (docs/interfaces.md §3)."""
+"""``python -m sim`` on a two-run session (docs/interfaces.md, session spec)."""
 
 import json
 import subprocess

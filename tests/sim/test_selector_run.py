@@ -1,4 +1,5 @@
-"""DART-S selector in the run loop (controller.action: selector; docs/selector.md §6).
+"""DART-S selector in the run loop (controller.action: selector; docs/selector.md, selector
+in the run loop).
 
 Constructed tables: the baseline predicts the measured natural state (outside F_int) on the
 35° tabletop (12–14 m/s) and the 20° R = 35 m kicker (15–18 m/s); the static CalMap shift

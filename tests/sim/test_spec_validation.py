@@ -1,4 +1,4 @@
-"""Bad input raises ValueError naming the field path (docs/interfaces.md §1)."""
+"""Bad input raises ValueError naming the field path (docs/interfaces.md, run spec)."""
 
 import copy
 import re

@@ -3,7 +3,7 @@ title: claim family (protocol/claims/<family>.yaml)
 description: >
   A family of contrasts within one study (study), or across studies (studies: every
   contrast has terms); Holm is applied within the family. Each contrast becomes a
-  contrast spec of docs/interfaces.md section 5.
+  contrast spec of docs/interfaces.md.
 type: object
 additionalProperties: false
 required: [family, description, contrasts]
@@ -126,7 +126,7 @@ properties:
               arm_b: {$ref: "#/$defs/id"}
               weight: {$ref: "#/$defs/term_weight"}
         endpoint:
-          description: a run-table column (docs/interfaces.md section 4)
+          description: a run-table column (docs/interfaces.md, run table)
           enum: [liftoff, first_contact_ok, post_touchdown_ok, window_complete, tumble,
                  first_contact_pitch_rad, first_contact_roll_rad, first_contact_t_s,
                  flight_time_s, takeoff_v_mps, takeoff_pitch_rad, takeoff_pitch_rate_radps,

@@ -2,7 +2,7 @@ $schema: "https://json-schema.org/draft/2020-12/schema"
 title: named controllers (protocol/controllers.yaml)
 description: >
   Controllers the study arms refer to by name; each is the `controller` mapping of a
-  run spec (docs/interfaces.md section 1).
+  run spec (docs/interfaces.md, run spec).
 type: object
 additionalProperties: false
 required: [controllers]
@@ -19,7 +19,7 @@ properties:
         description: {type: string, minLength: 1}
         action:
           enum: [neutral, static, timed, torque_bias, nose_down, selector]
-          description: ground action; `selector` is DART-S (docs/selector.md section 6)
+          description: ground action; `selector` is DART-S (docs/selector.md, selector in the run loop)
         airborne: {enum: [none, dart, dart_unguarded]}
         speed_gate: {type: boolean}
         params:
@@ -49,7 +49,7 @@ $defs:
     description: >
       controller.params.selector of a run spec without the keys the pipeline fills in
       (profile_class and the embedded calmap, outcome and baseline tables of the study's
-      calibration); sim.spec validates the completed mapping (docs/selector.md section 6).
+      calibration); sim.spec validates the completed mapping (docs/selector.md, selector in the run loop).
     required: [variant, delta_angle_deg, delta_speed_mps, n_min_mps2]
     properties:
       variant: {enum: [joint, outcome_only, budget_only, state_only, forced_preset, fallback]}

@@ -1,6 +1,6 @@
 $schema: "https://json-schema.org/draft/2020-12/schema"
 title: integrity gate sets (protocol/gates.yaml)
-description: Named gate sets a contrast refers to (docs/interfaces.md section 5).
+description: Named gate sets a contrast refers to (docs/interfaces.md, contrast spec).
 type: object
 additionalProperties: false
 required: [gate_sets]

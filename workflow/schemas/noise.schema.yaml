@@ -1,8 +1,7 @@
 $schema: "https://json-schema.org/draft/2020-12/schema"
 title: nuisance models (protocol/noise.yaml)
 description: >
-  Each model gives a distribution for every nuisance variable of docs/interfaces.md
-  section 1. Session-level values are drawn once per session, pair-level values once
+  Each model gives a distribution for every nuisance variable of docs/interfaces.md, run spec. Session-level values are drawn once per session, pair-level values once
   per paired repetition and shared by every arm of the pair.
 type: object
 additionalProperties: false

@@ -32,7 +32,7 @@ properties:
         located_contrasts:
           description: >
             contrast ids that test the claim at a located condition (stage 2 of boundary
-            location, docs/pipeline.md section 6b) rather than at the paper's own condition
+            location, docs/protocol.md, located conditions) rather than at the paper's own condition
           type: array
           uniqueItems: true
           items: {$ref: "#/$defs/id"}

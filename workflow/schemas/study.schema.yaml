@@ -38,7 +38,7 @@ properties:
     additionalProperties: false
     required: [profile_classes, outcome_rule]
     description: >
-      Makes this a calibration study (docs/pipeline.md section 1): its run table is turned
+      Makes this a calibration study (docs/protocol.md, protocol format): its run table is turned
       into calmap.parquet, outcome.parquet and baseline.parquet. Each condition is one
       calibration point (profile class of its terrain, designed angle, entry speed); the
       arms are the DART arm (neutral ground action) and forced presets, all with DART.
@@ -69,7 +69,7 @@ properties:
         required: [min_success_rate]
         description: >
           Makes the study also yield gate.parquet, the DART speed gate's table (paper Sec.
-          III-C; docs/pipeline.md section 1): a calibration point is feasible iff at least
+          III-C; docs/protocol.md, protocol format): a calibration point is feasible iff at least
           min_success_rate of its DART-arm runs land (post-touchdown criterion) and, if
           max_landing_pitch_error_deg is given, first-contact pitch within that many
           degrees of the landing surface's (theta_surf). Both thresholds are ours.
@@ -81,7 +81,7 @@ properties:
         additionalProperties: false
         required: [controller, angle_error_deg, speed_error_mps]
         description: >
-          Selector perturbation audit (docs/pipeline.md section 1; paper Sec. V): the
+          Selector perturbation audit (docs/protocol.md, protocol format; paper Sec. V): the
           decision of the named selector, with this study's tables, at every calibration
           point for every (angle error, speed error) of the grid (input-estimate errors,
           estimate minus truth), against the unperturbed decision; selector queries, no
@@ -103,7 +103,7 @@ properties:
         additionalProperties: false
         required: [controller, boundary_inset]
         description: >
-          Selector branch-fidelity audit (docs/pipeline.md section 1; paper Sec. V): the
+          Selector branch-fidelity audit (docs/protocol.md, protocol format; paper Sec. V): the
           decision of the named joint selector, with this study's tables, at a query suite
           placed on the calibration points (interpolation midpoints, the points, and
           boundary queries whose error box crosses a support-box edge), against the branch
@@ -168,7 +168,7 @@ properties:
           additionalProperties: false
           required: [id, located_from]
           description: >
-            a located condition (stage 2, docs/pipeline.md section 6b): it runs at the
+            a located condition (stage 2, docs/protocol.md, located conditions): it runs at the
             terrain and entry speed of the stage-1 condition that the named boundary
             study's preregistered rule chose, as fixed in protocol/stage2.lock
           properties:

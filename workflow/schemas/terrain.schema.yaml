@@ -1,5 +1,5 @@
 # JSON Schema (draft 2020-12) for protocol/terrain.yaml (paper Sec. IV, Fig. 2b). Each profile is a fully
-# resolved run-spec `terrain:` mapping (docs/interfaces.md §1); sim.spec adds the geometric
+# resolved run-spec `terrain:` mapping (docs/interfaces.md, run spec); sim.spec adds the geometric
 # rule the schema cannot express: R_f (1 - cos a) (+ kicker lip rise) < rise_m.
 $schema: https://json-schema.org/draft/2020-12/schema
 title: DART-S terrain profiles

@@ -10,11 +10,12 @@ effects rows of the claim's contrasts that this profile ran:
   claim gives ``expected_sign``, an effect of that sign; else "not reproduced";
 - all descriptive: "descriptive only".
 
-A claim with ``located_contrasts`` (stage 2 of boundary location, docs/pipeline.md §6b) is
-judged at the paper's condition (``contrasts``) and at the located one separately:
-"reproduced at the paper's condition", "... at the located condition", "... at the paper's
-and the located condition", else the verdict of the paper's condition ("not reproduced",
-...). A located contrast whose stage 1 found no point is present but did not run.
+A claim with ``located_contrasts`` (stage 2 of boundary location, docs/protocol.md, located
+conditions) is judged at the paper's condition (``contrasts``) and at the located one
+separately: "reproduced at the paper's condition", "... at the located condition", "... at
+the paper's and the located condition", else the verdict of the paper's condition ("not
+reproduced", ...). A located contrast whose stage 1 found no point is present but did not
+run.
 
 A claim with a ``summary`` (static authority, hard-limit audit, selector execution,
 branch fidelity) is "descriptive only" when the profile has the runs or the audit it

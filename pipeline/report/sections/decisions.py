@@ -1,4 +1,5 @@
-"""Selector decisions of a DART-S study (decisions.parquet; docs/selector.md §4, §6).
+"""Selector decisions of a DART-S study (decisions.parquet; docs/selector.md, selector and
+run loop).
 
 A selector study's decisions.parquet has one row per selector request (``run_id``, the
 decision record, the ``realized_*`` audit of the measured takeoff state). Per selector
@@ -23,7 +24,7 @@ import pandas as pd
 from pipeline.report.render.document import Heading, Text
 from sim.control.selector import WHEELS
 
-#: decision-record columns every summary row reads (docs/selector.md §4)
+#: decision-record columns every summary row reads (docs/selector.md, selector)
 RECORD = ("run_id", "variant", "branch", "action", "reason")
 #: realized audit outcomes (``selector.audit_columns("realized")``): the measured takeoff
 #: state in the interval set F_int, exact-pair certified, zero-width LP feasible
