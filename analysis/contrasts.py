@@ -1,5 +1,5 @@
-"""Prespecified contrasts (SPEC §9; docs/interfaces.md §5; paper Sec. IV last paragraph
-and Sec. V) and mechanism-ladder rows.
+"""Prespecified contrasts (docs/statistics.md; docs/interfaces.md, contrast spec; paper
+Sec. IV last paragraph and Sec. V) and mechanism-ladder rows.
 
 Two kinds of contrast spec share one study's effects table and Holm within each family
 (:func:`contrast_table`): a contrast at one condition (:class:`ContrastSpec`: two arms,
@@ -61,7 +61,7 @@ from .stats import (
 # ------------------------------------------------------------------ specs
 @dataclass(frozen=True)
 class ContrastSpec:
-    """One prespecified contrast (docs/interfaces.md §5).
+    """One prespecified contrast (docs/interfaces.md, contrast spec).
 
     Either two arms (``arm_a`` − ``arm_b``) or ``weights``, a mapping arm → coefficient
     summing to zero, for contrasts of more than two arms of one condition (the paper's
@@ -279,7 +279,8 @@ def _not_run_row(spec, reason: str) -> dict:
 def contrast_table(runs: pd.DataFrame, contrasts: Iterable, alpha: float = 0.05,
                    n_resamples: int = 10_000, seed: int | None = 0,
                    not_run: Mapping[str, str] | None = None) -> pd.DataFrame:
-    """One effects row per prespecified contrast (docs/interfaces.md §5; SPEC §9).
+    """One effects row per prespecified contrast (docs/interfaces.md,
+    effects row; docs/statistics.md, contrasts).
 
     Columns: the spec fields (``arm_a``/``arm_b`` None for a ``weights`` contrast,
     ``condition`` None for a condition-weighted one); ``binary``; ``n_pairs``,
@@ -311,10 +312,10 @@ def contrast_table(runs: pd.DataFrame, contrasts: Iterable, alpha: float = 0.05,
     session tuples.
 
     ``not_run`` maps contrast ids to the reason they have no data by design (a located
-    condition whose stage 1 found no point, docs/pipeline.md §6b): such a contrast is not
-    evaluated; its row has no statistics, ``gates_pass`` False, ``note`` "not run:
-    <reason>", and it counts in its family's Holm adjustment with p = 1, so the family
-    size stays the prespecified one.
+    condition whose stage 1 found no point, docs/protocol.md, located conditions): such a
+    contrast is not evaluated; its row has no statistics, ``gates_pass`` False, ``note``
+    "not run: <reason>", and it counts in its family's Holm adjustment with p = 1, so the
+    family size stays the prespecified one.
     """
     specs = _parse_specs(contrasts, _parse_contrast)
     alpha = _check_alpha(alpha)
@@ -394,7 +395,7 @@ def _table(rows: list[dict], alpha: float) -> pd.DataFrame:
 # ------------------------------------------------------------------ ladders
 def ladder_table(runs: pd.DataFrame, ladders: Iterable, n_resamples: int = 10_000,
                  seed: int | None = 0, confidence: float = 0.95) -> pd.DataFrame:
-    """Mechanism-ladder rows (SPEC §9; paper Sec. V speed ladders and kicker ladders).
+    """Mechanism-ladder rows (paper Sec. V speed ladders and kicker ladders).
 
     Per spec: paired differences d = y_A − y_B over the pairs of the condition (paired
     as in :func:`contrast_table`, time-base failures excluded and counted); the median

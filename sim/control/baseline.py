@@ -1,4 +1,5 @@
-"""Per-profile baseline prediction table: the natural takeoff state (SPEC §4 speed gate, §5).
+"""Per-profile baseline prediction table: the natural takeoff state (for the
+DART speed gate and the reachability audit; docs/selector.md, baseline prediction table).
 
 At the decision latch DART-S needs the *natural* takeoff state x̂₀ (neutral ground action)
 of the condition ahead: pitch θ₀ (rad), pitch rate ω₀ (rad/s), per-wheel spins Ω_i
@@ -36,7 +37,7 @@ VALUE_SOURCES = {
     "flight_time_s": "flight_time_s",
     "theta_surf_rad": "theta_surf_rad",
 }
-"""Baseline value column ← run-table column (docs/interfaces.md §4, §2)."""
+"""Baseline value column ← run-table column (docs/interfaces.md, run table, run output)."""
 VALUE_COLUMNS = tuple(VALUE_SOURCES)
 TABLE_COLUMNS = (*POINT_KEYS, "n_runs", *VALUE_COLUMNS)
 """Columns of :meth:`BaselineTable.to_frame` (baseline.parquet) and of the embedded

@@ -1,4 +1,5 @@
-"""The decision latch: the single seam where the ground action is chosen (SPEC §3, §4, §6).
+"""The decision latch: the single seam where the ground action is chosen (paper Sec.
+III-A, III-C; docs/platform.md, run phases; docs/selector.md, selector in the run loop).
 
 ``choose_ground_action`` is called exactly once per run, at d_latch before the lip, with
 the latch state. The fixed actions ignore the state. ``selector`` is DART-S (paper
@@ -9,7 +10,7 @@ discrete action (neutral / static / timed) through the same ``GROUND_ACTIONS`` e
 arm uses; its decision record travels in ``GroundAction.record``. ``latch_events`` and
 ``liftoff_events`` turn records into ``Run.events`` items (``action_<key>`` for a plain
 record, ``selector_<key>`` and ``selector_realized_*`` for the selector;
-docs/selector.md §6).
+docs/selector.md, selector in the run loop).
 """
 
 from __future__ import annotations
@@ -74,10 +75,11 @@ class MeasuredTakeoff:
 
 @dataclass(frozen=True, eq=False)
 class SelectorConfig:
-    """``controller.params.selector`` as validated by sim.spec (docs/selector.md §6):
-    selector parameters, the CalMap/outcome key ``profile_class``, the uncertainty bounds
-    δα (deg) and δv (m/s), the three tables, and the input-estimate offsets (deg, m/s)
-    added to the latch's ramp angle and speed (perturbation audit; 0 otherwise)."""
+    """``controller.params.selector`` as validated by sim.spec (docs/selector.md, selector
+    in the run loop): selector parameters, the CalMap/outcome key ``profile_class``, the
+    uncertainty bounds δα (deg) and δv (m/s), the three tables, and the input-estimate
+    offsets (deg, m/s) added to the latch's ramp angle and speed (perturbation audit; 0
+    otherwise)."""
 
     params: SelectorParams
     profile_class: str
@@ -159,8 +161,9 @@ def decide(cfg: SelectorConfig, latch: LatchState) -> tuple[str, dict]:
 def realized_record(cfg: SelectorConfig, record: Mapping,
                     takeoff: MeasuredTakeoff | None) -> dict:
     """``realized_*`` audit columns (selector.audit_columns) of the measured takeoff state,
-    with the T and θ_surf of the decision record (the baseline estimate, SPEC §5); NaN
-    before liftoff or when the record has no baseline prediction."""
+    with the T and θ_surf of the decision record (T is the baseline flight-time estimate of
+    the local condition, as in the reachability audit); NaN before liftoff or when the
+    record has no baseline prediction."""
     t_flight, theta_surf = record["flight_time_s"], record["theta_surf_rad"]
     values = () if takeoff is None else (takeoff.pitch_rad, takeoff.pitch_rate_radps,
                                          *takeoff.wheel_speed_radps, t_flight, theta_surf)

@@ -38,7 +38,7 @@ properties:
     additionalProperties: false
     required: [profile_classes, outcome_rule]
     description: >
-      Makes this a calibration study (docs/pipeline.md section 1): its run table is turned
+      Makes this a calibration study (docs/protocol.md, protocol format): its run table is turned
       into calmap.parquet, outcome.parquet and baseline.parquet. Each condition is one
       calibration point (profile class of its terrain, designed angle, entry speed); the
       arms are the DART arm (neutral ground action) and forced presets, all with DART.
@@ -58,7 +58,8 @@ properties:
         required: [min_success_difference, min_preset_rate]
         description: >
           a preset is eligible at a point iff k_preset - k_dart >= min_success_difference
-          and k_preset / n_preset >= min_preset_rate (post-touchdown criterion, SPEC §6)
+          and k_preset / n_preset >= min_preset_rate (post-touchdown criterion; docs/selector.md,
+          outcome table)
         properties:
           min_success_difference: {type: integer}
           min_preset_rate: {type: number, minimum: 0, maximum: 1}
@@ -68,7 +69,7 @@ properties:
         required: [min_success_rate]
         description: >
           Makes the study also yield gate.parquet, the DART speed gate's table (paper Sec.
-          III-C; docs/pipeline.md section 1): a calibration point is feasible iff at least
+          III-C; docs/protocol.md, protocol format): a calibration point is feasible iff at least
           min_success_rate of its DART-arm runs land (post-touchdown criterion) and, if
           max_landing_pitch_error_deg is given, first-contact pitch within that many
           degrees of the landing surface's (theta_surf). Both thresholds are ours.
@@ -80,7 +81,7 @@ properties:
         additionalProperties: false
         required: [controller, angle_error_deg, speed_error_mps]
         description: >
-          Selector perturbation audit (docs/pipeline.md section 1; paper Sec. V): the
+          Selector perturbation audit (docs/protocol.md, protocol format; paper Sec. V): the
           decision of the named selector, with this study's tables, at every calibration
           point for every (angle error, speed error) of the grid (input-estimate errors,
           estimate minus truth), against the unperturbed decision; selector queries, no
@@ -102,7 +103,7 @@ properties:
         additionalProperties: false
         required: [controller, boundary_inset]
         description: >
-          Selector branch-fidelity audit (docs/pipeline.md section 1; paper Sec. V): the
+          Selector branch-fidelity audit (docs/protocol.md, protocol format; paper Sec. V): the
           decision of the named joint selector, with this study's tables, at a query suite
           placed on the calibration points (interpolation midpoints, the points, and
           boundary queries whose error box crosses a support-box edge), against the branch
@@ -130,8 +131,8 @@ properties:
     additionalProperties: false
     required: [baseline_arm, treatment_arm, endpoint, selection]
     description: >
-      Makes this a boundary-location scan (stage 1, issue 7 section 2; docs/pipeline.md
-      "Boundary location"): each condition is a grid point (designed ramp angle of its
+      Makes this a boundary-location scan (stage 1 of boundary location;
+      docs/protocol.md, located conditions): each condition is a grid point (designed ramp angle of its
       terrain, entry speed); boundary.parquet holds k/n per arm at every point and the
       point the preregistered selection rule picks, fixed in protocol/stage2.lock.
     properties:
@@ -167,7 +168,7 @@ properties:
           additionalProperties: false
           required: [id, located_from]
           description: >
-            a located condition (stage 2, docs/pipeline.md section 6b): it runs at the
+            a located condition (stage 2, docs/protocol.md, located conditions): it runs at the
             terrain and entry speed of the stage-1 condition that the named boundary
             study's preregistered rule chose, as fixed in protocol/stage2.lock
           properties:
