@@ -38,7 +38,7 @@ from pathlib import Path
 import pyarrow.parquet as pq
 
 import provenance
-from pipeline import boundary, calibration, protocol, tables
+from pipeline import boundary, calibration, protocol, replays, tables
 from pipeline.audits import branch_fidelity, perturbation
 from pipeline.boundary import stage2
 from pipeline.calibration import gatetable
@@ -194,7 +194,7 @@ def cmd_cross_effects(args) -> None:
 
 def cmd_decisions(args) -> None:
     """Write decisions.parquet of a selector study: one row per selector request."""
-    from sim.records import decision_table
+    from sim.records import decision_table  # deferred: sim loads PyBullet; only this command
 
     proto = _frozen(args)
     if args.study not in proto.selector_studies:
@@ -265,8 +265,6 @@ def cmd_branch_fidelity(args) -> None:
 
 def cmd_replay(args) -> None:
     """Re-simulate one replay of the profile, verify it against the record, draw it."""
-    from pipeline import replays
-
     proto = _frozen(args)
     entry = replays.find(proto, args.study, args.condition, args.session, args.pair)
     replays.render(proto, entry, Path(args.spec), Path(args.runs), args.out)

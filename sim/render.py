@@ -248,6 +248,7 @@ def strip(rows: Sequence[tuple[str, Sequence[Frame]]], path: str | Path,
           title: str = "") -> None:
     """One PNG: a row of frames per run (``(row label, frames)``), each frame titled
     with its event, time and pitch in degrees."""
+    # deferred: matplotlib costs ~0.7 s; replay() and verify() do not draw
     from matplotlib.figure import Figure
 
     n_cols = max(len(frames) for _, frames in rows)

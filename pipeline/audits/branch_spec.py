@@ -160,6 +160,7 @@ def baseline_supports(cfg: "SelectorConfig", angle_deg: float, speed_mps: float)
 def in_f_int(state: "TakeoffState", cfg: "SelectorConfig") -> bool:
     """F_int membership of a takeoff state (interval LP with its own wheel budgets and the
     audited selector's half-widths, a_θ, inertias, envelope and dt; SPEC §5)."""
+    # deferred: sim loads PyBullet (~0.8 s); every pipeline command imports this module
     from sim.control.reach import interval_reachable, wheel_budgets
 
     p = cfg.params

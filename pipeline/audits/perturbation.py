@@ -136,6 +136,7 @@ def audit_points(protocol, study_id: str, rows_by_table: dict[str, list[dict]],
     gate: the semantic check refuses a gated controller). The dynamic fields (time,
     position, pitch, wheel spins, lip distance) are NaN: the selector does not read them.
     """
+    # deferred: sim loads PyBullet (~0.8 s); every pipeline command imports this module
     from sim.control.latch import LatchState
     from sim.spec import parse_run_spec
 
@@ -162,7 +163,7 @@ def audit_points(protocol, study_id: str, rows_by_table: dict[str, list[dict]],
 def decide(point: AuditPoint, angle_error_deg: float, speed_error_mps: float) -> QueryDecision:
     """The audited selector's decision at ``point`` with the given input-estimate errors
     (``latch.decide`` with them as the estimate offsets)."""
-    from sim.control.latch import decide as latch_decide
+    from sim.control.latch import decide as latch_decide  # deferred: PyBullet, as above
 
     config = replace(point.config, angle_offset_deg=angle_error_deg,
                      speed_offset_mps=speed_error_mps)

@@ -61,6 +61,7 @@ def build(protocol, study_id: str, runs: pd.DataFrame, table: str) -> pd.DataFra
     comes from the run spec, docs/selector.md section 6); the outcome table with the study's
     ``calibration.outcome_rule``, which travels in its rows.
     """
+    # deferred: sim loads PyBullet (~0.8 s); every pipeline command imports this module
     from sim.control.baseline import BaselineTable
     from sim.control.calmap import CalMap
     from sim.control.outcome import OutcomeParams, OutcomeRule, OutcomeTable

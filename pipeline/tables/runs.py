@@ -11,6 +11,7 @@ import pandas as pd
 import pyarrow.parquet as pq
 
 import provenance
+from analysis.endpoints import empty_trace_endpoints, run_endpoints
 from pipeline import layout
 from pipeline.protocol import located
 from pipeline.protocol.errors import ProtocolError
@@ -58,8 +59,6 @@ def run_table(protocol, study_id: str) -> tuple[pd.DataFrame, dict[str, Any]]:
     ``first_contact_pitch_rad``, ...), the endpoint (computed from the trace) keeps the
     name and the record's value is kept beside it as ``sim_<name>``.
     """
-    from analysis.endpoints import empty_trace_endpoints, run_endpoints
-
     study = protocol.studies[study_id]
     params = endpoint_params(protocol)
     rows, seeds, calibrations = [], {}, {}
@@ -94,6 +93,7 @@ def effects_table(protocol, study_id: str, runs: pd.DataFrame) -> pd.DataFrame:
     A study without contrasts (e.g. the descriptive static-authority study) gets an
     effects table with the contrast-spec columns and no rows.
     """
+    # deferred: analysis.contrasts loads scipy (~1.3 s); only the effects jobs need it
     from analysis.contrasts import contrast_table
 
     specs = protocol.contrasts(study_id)
@@ -109,7 +109,7 @@ def cross_study_effects_table(protocol, family_id: str,
                               runs: dict[str, pd.DataFrame]) -> pd.DataFrame:
     """``analysis.contrasts.cross_study_table`` over one cross-study family's contrasts,
     from the run tables of its studies (``runs``: study -> run table)."""
-    from analysis.contrasts import cross_study_table
+    from analysis.contrasts import cross_study_table  # deferred: scipy, as above
 
     boot = protocol.analysis["bootstrap"]
     return cross_study_table(runs, protocol.cross_study_contrasts(family_id),

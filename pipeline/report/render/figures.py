@@ -17,6 +17,7 @@ import pandas as pd
 from matplotlib.figure import Figure
 from matplotlib.patches import Rectangle
 
+from analysis.endpoints import EndpointParams, find_events
 from pipeline import tables
 from pipeline.report import inputs
 from pipeline.report.render import figure_data
@@ -123,8 +124,6 @@ def ladder_draw(xlabel: str, mark_v_star: bool) -> Callable[[Any, FigureInputs, 
 
 def prepare_strokes(data: FigureInputs):
     """The first lifted-off pair of the first jump study with a ground preset arm."""
-    from analysis.endpoints import EndpointParams, find_events
-
     params = EndpointParams.from_mapping(tables.endpoint_params(data.protocol))
     for study in data.studies.values():
         actions = {data.protocol.controllers[a["controller"]]["action"]

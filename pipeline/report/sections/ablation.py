@@ -15,6 +15,8 @@ import math
 
 import pandas as pd
 
+from pipeline.report.render.document import Heading, Text
+
 PREFIX = "ablation_"
 REFERENCE = "ablation_all_on"
 PAIR = ["condition", "session", "pair"]
@@ -90,8 +92,6 @@ def ablation_summary(runs: dict[str, pd.DataFrame], natural_arm: str, preset_arm
 def section(protocol, studies, table) -> list:
     """Report blocks of the ablation section (``table(frame, name, caption)`` writes one
     table); empty when the profile has no ablation studies."""
-    from pipeline.report.render.document import Heading, Text
-
     ids = [s for s in ablation_studies(protocol) if s in studies]
     if not ids:
         return []
