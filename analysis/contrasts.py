@@ -9,7 +9,8 @@ weighted sum of one arm difference across conditions; exact Wilcoxon over sessio
 tuples). A cross-study family (``terms``; :mod:`analysis.cross_study`: a weighted sum of
 per-term arm differences across studies, the same Wilcoxon) has its own effects table
 with the same columns (:func:`cross_study_table`, :data:`EFFECTS_COLUMNS`). Pairing and
-the time-base exclusion are :mod:`analysis._pairing`'s, the gates :mod:`analysis._gates`'.
+the time-base exclusion are :mod:`analysis._pairing`'s, the gates :mod:`analysis._gates`';
+:func:`pair_runs` is public here, for pairing runs outside the package as the contrasts do.
 
 Everything that is a protocol decision -- families, status, alternative, which gates
 apply and their tolerances -- comes from the contrast specs; the code has no defaults

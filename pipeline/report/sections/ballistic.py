@@ -3,7 +3,7 @@
 
 For every jump study with a natural arm (controller action neutral, airborne none) and a
 static-preset arm (action static, airborne none), the runs of the two arms are paired by
-(condition, session, pair) as the contrasts pair them (``analysis._pairing.pair_runs``:
+(condition, session, pair) as the contrasts pair them (``analysis.contrasts.pair_runs``:
 a pair with a run failing the time-base check is excluded and counted). Per pair, preset
 minus natural:
 
@@ -26,8 +26,11 @@ import math
 import numpy as np
 import pandas as pd
 
-from analysis._pairing import pair_runs
+from analysis.contrasts import pair_runs
 from analysis.stats import session_equal_effect
+from pipeline.protocol import platform
+from pipeline.report.inputs import is_static_study
+from pipeline.report.render.document import Heading, Text
 
 DEG = 180.0 / math.pi
 #: per-pair quantity -> scale to the printed unit
@@ -116,8 +119,6 @@ def ballistic_summary(runs: pd.DataFrame, natural_arm: str, preset_arms: list[st
 def condition_points(protocol, spec: dict) -> dict[str, tuple[str, float | None, float]]:
     """Condition id -> (terrain name, resolved ramp ``angle_deg``, ``entry_speed_mps``),
     the terrain resolved with the condition's overrides as ``boundary.design_points``."""
-    from pipeline.protocol import platform
-
     out = {}
     for c in spec["conditions"]:
         terrain = platform.resolve_terrain(protocol.terrain, c["terrain"],
@@ -129,8 +130,6 @@ def condition_points(protocol, spec: dict) -> dict[str, tuple[str, float | None,
 def ballistic_arms(protocol, spec: dict) -> tuple[str, list[str]] | None:
     """(natural arm, static-preset arms) of a jump study, or None if it lacks either or
     is a flat-ground settle study (no flight)."""
-    from pipeline.report.inputs import is_static_study
-
     if is_static_study(protocol, spec):
         return None
     arms = {a["id"]: protocol.controllers[a["controller"]] for a in spec["arms"]}
@@ -142,8 +141,6 @@ def ballistic_arms(protocol, spec: dict) -> tuple[str, list[str]] | None:
 def section(protocol, studies, table) -> list:
     """Report blocks of the ballistic-estimate section (``table(frame, name, caption)``
     writes one table); empty when no study has both a natural and a static-preset arm."""
-    from pipeline.report.render.document import Heading, Text
-
     frames = []
     for study_id, study in studies.items():
         arms = ballistic_arms(protocol, study.spec)
