@@ -123,7 +123,8 @@ def cmd_calibrate(args) -> None:
         provenance.write_table(frame, getattr(args, table), provenance.make(
             proto, study=args.study, **_upstream(prov), table=table,
             table_sha256=calibration.digest(frame), runs_used=len(runs),
-            runs_excluded_timebase=excluded, **proto.studies[args.study]["calibration"]))
+            runs_excluded_timebase=excluded,
+            **proto.studies[args.study].calibration.as_record()))
 
 
 def cmd_gatetable(args) -> None:
@@ -137,13 +138,13 @@ def cmd_gatetable(args) -> None:
     prov = tables.check_same_protocol(Path(args.runs), proto)
     runs, excluded = calibration.calibration_runs(proto, args.study,
                                                   pq.read_table(args.runs).to_pandas())
-    block = proto.studies[args.study]["calibration"]["gate_rule"]
+    block = proto.studies[args.study].calibration.gate_rule
     frame = gatetable.build(runs, gatetable.GateRule.from_protocol(block))
     provenance.write_table(frame, args.out, provenance.make(
         proto, study=args.study, **_upstream(prov), table=gatetable.TABLE,
         table_sha256=calibration.digest(frame), runs_used=len(runs),
         runs_excluded_timebase=excluded, gate_rule=block,
-        profile_classes=proto.studies[args.study]["calibration"]["profile_classes"]))
+        profile_classes=proto.studies[args.study].calibration.profile_classes))
 
 
 def cmd_effects(args) -> None:
@@ -167,7 +168,7 @@ def cmd_cross_effects(args) -> None:
         raise ProtocolError(file, "studies", "not a cross-study family",
                             f"'{args.family}' is not a cross-study family of profile "
                             f"'{proto.profile}'")
-    studies = proto.families[args.family]["studies"]
+    studies = proto.families[args.family].studies
     runs, seeds, calibrations = {}, {}, {}
     for path in map(Path, args.runs):
         prov = tables.check_same_protocol(path, proto)
@@ -212,7 +213,7 @@ def cmd_boundary(args) -> None:
     if args.study not in proto.boundary_studies:
         raise ProtocolError(proto.path(f"studies/{args.study}.yaml"), "boundary",
                             "not a boundary study", f"'{args.study}' has no boundary block")
-    block = proto.studies[args.study]["boundary"]
+    block = proto.studies[args.study].boundary
     prov = tables.check_same_protocol(Path(args.runs), proto)
     runs = pq.read_table(args.runs).to_pandas()
     selection = boundary.select(proto, args.study, runs)
@@ -224,8 +225,8 @@ def cmd_boundary(args) -> None:
                           stage1_sha256, selection)
     provenance.write_table(table, args.out, provenance.make(
         proto, study=args.study, **_upstream(prov), stage1_sha256=stage1_sha256,
-        baseline_arm=block["baseline_arm"], treatment_arm=block["treatment_arm"],
-        endpoint=block["endpoint"], selection=json.loads(
+        baseline_arm=block.baseline_arm, treatment_arm=block.treatment_arm,
+        endpoint=block.endpoint, selection=json.loads(
             json.dumps(selection.as_record(), default=stage2.json_safe))))
     print(selection.reason)
 

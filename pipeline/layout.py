@@ -28,12 +28,13 @@ REPORT_FIGURES = f"{REPORT_DIR}/figures"
 LOGS = f"{RESULTS}/logs"
 
 
-def sessions_of(study: dict) -> list[tuple[str, int]]:
-    """(condition, session index) of every session of a study, sessions 1-based."""
-    return [(c["id"], s) for c in study["conditions"] for s in range(1, study["sessions"] + 1)]
+def sessions_of(study) -> list[tuple[str, int]]:
+    """(condition, session index) of every session of a study
+    (``pipeline.protocol.model.Study``), sessions 1-based."""
+    return [(c.id, s) for c in study.conditions for s in range(1, study.sessions + 1)]
 
 
-def session_paths(template: str, study_id: str, study: dict) -> list[str]:
+def session_paths(template: str, study_id: str, study) -> list[str]:
     """``template`` filled for every session of a study."""
     return [template.format(study=study_id, condition=c, session=s)
             for c, s in sessions_of(study)]

@@ -25,7 +25,6 @@ from __future__ import annotations
 import ast
 import io
 import tokenize
-from collections import Counter
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -397,88 +396,25 @@ def report(title: str, violations: list[str]) -> str:
 
 # --------------------------------------------------------------------------- tests
 
-# Offenders left in files this branch must not edit (pipeline/protocol/, pipeline/boundary/
-# are being changed elsewhere). The tests below exempt nothing: each one that still finds
-# offenders is an expected failure, strictly -- it fails as usual (AssertionError) if its
-# offenders differ from the list (a new one, or one fixed: shorten the list), and XPASS
-# fails once none are left (remove the marker).
-PENDING_CYCLES = (
-    # pipeline/protocol/__init__ runs loader, whose rules import the boundary and
-    # calibration packages, which import pipeline.protocol modules (runtime-safe only
-    # because rules uses them at call time); fix in pipeline/protocol/rules.py
-    "pipeline/boundary/__init__.py:5: import cycle pipeline.boundary -> "
-    "pipeline.boundary.selection -> pipeline.protocol -> pipeline.protocol.loader -> "
-    "pipeline.protocol.rules -> pipeline.boundary; also tangled in it: pipeline.calibration, "
-    "pipeline.calibration.selector_tables",
-)
-PENDING_PRIVATE = (
-    # fix: rename stage2._plain -> stage2.plain (pipeline/boundary/stage2.py) and the caller
-    "pipeline/__main__.py:229: pipeline.__main__ uses private name stage2._plain "
-    "(pipeline.boundary.stage2._plain)",
-)
-PENDING_FUNCTION_IMPORTS = (
-    "pipeline/boundary/selection.py:97: function-level import of pipeline.protocol import "
-    "platform without a comment saying why",
-    "pipeline/boundary/selection.py:170: function-level import of analysis.contrasts import "
-    "contrast_table without a comment saying why",
-    "pipeline/protocol/loader.py:309: function-level import of pipeline.boundary import "
-    "stage2 without a comment saying why",
-    "pipeline/protocol/rules.py:130: function-level import of pipeline import protocol "
-    "without a comment saying why",
-    "pipeline/protocol/rules.py:342: function-level import of pipeline import protocol "
-    "without a comment saying why",
-    "pipeline/protocol/rules.py:485: function-level import of pipeline import protocol "
-    "without a comment saying why",
-)
+def assert_clean(title: str, violations: list[str]) -> None:
+    """Fail with the list of ``violations`` (none: pass)."""
+    assert not violations, report(title, violations)
 
 
-class PendingOffenders(Exception):
-    """Exactly the offenders listed as pending were found (the expected failure)."""
-
-
-def _without_line(violation: str) -> str:
-    path, _, rest = violation.split(":", 2)
-    return f"{path}:{rest}"
-
-
-def assert_clean(title: str, violations: list[str], pending: tuple[str, ...] = ()) -> None:
-    """Fail with the list of ``violations``: as ``PendingOffenders`` if they are exactly
-    ``pending`` (compared without line numbers, which edits elsewhere shift)."""
-    if not violations:
-        return
-    text = report(title, violations)
-    if pending and Counter(map(_without_line, violations)) == Counter(
-            map(_without_line, pending)):
-        raise PendingOffenders(text)
-    raise AssertionError(text + (
-        "\n(the pending list in tests/test_import_hygiene.py names:\n  "
-        + "\n  ".join(pending) + ")" if pending else ""))
-
-
-def pending_xfail(pending: tuple[str, ...]):
-    return pytest.mark.xfail(strict=True, raises=PendingOffenders, reason=(
-        "in files edited on another branch; clear after the merge: " + "; ".join(pending)))
-
-
-@pending_xfail(PENDING_CYCLES)
 def test_no_import_cycles(project):
-    assert_clean("module-level import cycles", cycle_violations(project), PENDING_CYCLES)
+    assert_clean("module-level import cycles", cycle_violations(project))
 
 
 def test_package_layers(project):
     assert_clean("imports against the package layers", layer_violations(project))
 
 
-@pending_xfail(PENDING_PRIVATE)
 def test_no_private_names_across_modules(project):
-    assert_clean("private names or modules used across modules", private_violations(project),
-                 PENDING_PRIVATE)
+    assert_clean("private names or modules used across modules", private_violations(project))
 
 
-@pending_xfail(PENDING_FUNCTION_IMPORTS)
 def test_function_level_imports_state_why(project):
-    assert_clean("function-level imports without a reason", function_import_violations(project),
-                 PENDING_FUNCTION_IMPORTS)
+    assert_clean("function-level imports without a reason", function_import_violations(project))
 
 
 # --------------------------------------------------------------------------- self-tests
@@ -544,14 +480,3 @@ def test_checker_finds_function_imports_without_reason():
         "pkg/d.py:14: function-level import of sys without a comment saying why",
         "pkg/d.py:17: function-level import of pkg import c without a comment saying why",
     ]
-
-
-def test_pending_offenders_are_matched_exactly():
-    pending = ("a.py:3: bad", "a.py:9: bad")
-    with pytest.raises(PendingOffenders):
-        assert_clean("t", ["a.py:4: bad", "a.py:10: bad"], pending)  # lines shifted: same
-    with pytest.raises(AssertionError):
-        assert_clean("t", ["a.py:4: bad"], pending)  # one fixed: the list must shrink
-    with pytest.raises(AssertionError):
-        assert_clean("t", ["a.py:3: bad", "a.py:9: bad", "b.py:1: new"], pending)
-    assert_clean("t", [], pending)

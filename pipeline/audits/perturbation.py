@@ -35,13 +35,15 @@ Definitions (OUR definitions: docs/selector.md and the paper define neither):
 
 import itertools
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass, replace
 from typing import TYPE_CHECKING
 
 import pandas as pd
 
-from pipeline import calibration
 from pipeline.protocol import platform
+from pipeline.protocol.model import Condition
+from pipeline.protocol.points import calibration_point
 from pipeline.sessions import embedding
 
 if TYPE_CHECKING:  # sim is imported where it is used: the protocol checks do not need it
@@ -97,13 +99,13 @@ class QueryDecision:
     reason: str
 
 
-def audit_block(protocol, study_id: str, key: str = "perturbation_audit") -> dict:
+def audit_block(protocol, study_id: str, key: str = "perturbation_audit") -> Mapping:
     """The ``calibration.<key>`` block of a calibration study (default the perturbation
     audit's; ``branch_fidelity`` for pipeline/audits/branch_fidelity.py)."""
-    return protocol.studies[study_id]["calibration"][key]
+    return getattr(protocol.studies[study_id].calibration, key)
 
 
-def _run_spec(protocol, study_id: str, condition: dict, cls: str,
+def _run_spec(protocol, study_id: str, condition: Condition, cls: str,
               rows_by_table: dict[str, list[dict]], key: str) -> dict:
     """The run spec of an audited selector run at a calibration condition (as
     ``expand.controller_of`` builds a selector arm's, with the controller of the audit
@@ -111,18 +113,17 @@ def _run_spec(protocol, study_id: str, condition: dict, cls: str,
     study = protocol.studies[study_id]
     block = audit_block(protocol, study_id, key)
     named = protocol.controllers[block["controller"]]
-    params = platform.deep_merge(named.get("params", {}), block.get("params", {}))
+    params = platform.deep_merge(named.params, block.get("params", {}))
     params["selector"] = embedding.completed(
         params["selector"], cls, rows_by_table, study_id,
-        f"condition '{condition['id']}' of study '{study_id}'")
-    return {"run_id": f"{study_id}/{condition['id']}/{key}",
-            "terrain": platform.resolve_terrain(protocol.terrain, condition["terrain"],
-                                                condition.get("terrain_overrides")),
-            "entry_speed_mps": condition["entry_speed_mps"],
-            "controller": {"action": named["action"], "airborne": named["airborne"],
-                           "speed_gate": named["speed_gate"], "params": params},
-            "vehicle": platform.resolve_vehicle(protocol.vehicle,
-                                                study.get("vehicle_overrides"))}
+        f"condition '{condition.id}' of study '{study_id}'")
+    return {"run_id": f"{study_id}/{condition.id}/{key}",
+            "terrain": platform.resolve_terrain(protocol.terrain, condition.terrain,
+                                                condition.terrain_overrides),
+            "entry_speed_mps": condition.entry_speed_mps,
+            "controller": {"action": named.action, "airborne": named.airborne,
+                           "speed_gate": named.speed_gate, "params": params},
+            "vehicle": platform.resolve_vehicle(protocol.vehicle, study.vehicle_overrides)}
 
 
 def audit_points(protocol, study_id: str, rows_by_table: dict[str, list[dict]],
@@ -142,10 +143,10 @@ def audit_points(protocol, study_id: str, rows_by_table: dict[str, list[dict]],
     from sim.spec import parse_run_spec
 
     study = protocol.studies[study_id]
-    classes = study["calibration"]["profile_classes"]
+    classes = study.calibration.profile_classes
     out = []
-    for condition in study["conditions"]:
-        point = calibration.point(protocol, classes, condition)
+    for condition in study.conditions:
+        point = calibration_point(protocol, classes, condition)
         spec = parse_run_spec(_run_spec(protocol, study_id, condition,
                                         point["profile_class"], rows_by_table, key))
         ter, nan = spec.terrain, math.nan
@@ -156,7 +157,7 @@ def audit_points(protocol, study_id: str, rows_by_table: dict[str, list[dict]],
             angle_deg=math.degrees(ter.angle), rise_m=ter.rise,
             lip_radius_m=ter.lip_radius, lip_arc_m=ter.lip_arc,
             exit_angle_deg=math.degrees(ter.exit_angle), rough=ter.rough)
-        out.append(AuditPoint(condition["id"], point["profile_class"], point["angle_deg"],
+        out.append(AuditPoint(condition.id, point["profile_class"], point["angle_deg"],
                               point["speed_mps"], spec.params["selector"], latch))
     return tuple(out)
 

@@ -25,52 +25,18 @@ from typing import Any
 
 import pandas as pd
 
-from pipeline.protocol.errors import ProtocolError
+from pipeline.protocol.points import scan_points
+from pipeline.protocol.selection_rule import (
+    GRID_RULE,
+    SelectionRule,
+)
 
-GRID_RULE, LADDER_RULE = "largest_success_gap", "most_negative_effect"
-RULE_KINDS = (GRID_RULE, LADDER_RULE)
-ENDPOINTS = ("post_touchdown_ok", "first_contact_ok", "window_complete", "liftoff")
-"""Binary success endpoints of the run table (analysis.endpoints) a grid scan may count;
-a speed ladder's endpoint is any other (continuous) contrast endpoint."""
 NO_BOUNDARY = "no boundary found in the scanned envelope"
 NO_VALLEY = "no ladder speed has a negative preset effect"
 SUMMARY_COLUMNS = ("condition", "angle_deg", "speed_mps", "k_a", "n_a", "k_b", "n_b",
                    "rate_a", "rate_b", "gap", "eligible")
 LADDER_COLUMNS = ("condition", "angle_deg", "speed_mps", "n_pairs", "n_sessions", "effect",
                   "ci_low", "ci_high", "eligible")
-
-
-@dataclass(frozen=True)
-class SelectionRule:
-    """A stage-1 → stage-2 selection rule as declared in the protocol."""
-
-    kind: str
-    params: dict[str, Any]
-
-    @classmethod
-    def from_protocol(cls, block: Mapping[str, Any], file: str, field: str) -> "SelectionRule":
-        """Validate a ``selection:`` block; errors name the file, the field and the rule."""
-        kind = block.get("kind")
-        if kind not in RULE_KINDS:
-            raise ProtocolError(file, f"{field}.kind", f"must be one of {list(RULE_KINDS)}",
-                                f"got {kind!r}")
-        if kind == "largest_success_gap":
-            for key in ("max_baseline_rate", "min_treatment_rate"):
-                value = block.get(key)
-                if isinstance(value, bool) or not isinstance(value, int | float) \
-                        or not 0.0 <= value <= 1.0:
-                    raise ProtocolError(file, f"{field}.{key}",
-                                        "must be a rate in [0, 1]", f"got {value!r}")
-            params = {k: float(block[k]) for k in ("max_baseline_rate", "min_treatment_rate")}
-        else:
-            params = {}
-        extra = sorted(set(block) - {"kind", *params})
-        if extra:
-            raise ProtocolError(file, f"{field}.{extra[0]}", f"not a field of rule {kind}")
-        return cls(kind, params)
-
-    def as_record(self) -> dict[str, Any]:
-        return {"kind": self.kind, **self.params}
 
 
 @dataclass(frozen=True)
@@ -88,20 +54,6 @@ class Selection:
 
     def as_record(self) -> dict[str, Any]:
         return {"rule": self.rule.as_record(), "chosen": self.chosen, "reason": self.reason}
-
-
-def design_points(protocol, study_id: str) -> dict[str, tuple[float | None, float]]:
-    """Condition id -> designed (angle_deg, speed_mps) of a scan study: the resolved
-    terrain profile's ``angle_deg`` (with the condition's overrides) and its
-    ``entry_speed_mps``."""
-    from pipeline.protocol import platform
-
-    out = {}
-    for condition in protocol.studies[study_id]["conditions"]:
-        terrain = platform.resolve_terrain(protocol.terrain, condition["terrain"],
-                                           condition.get("terrain_overrides"))
-        out[condition["id"]] = (terrain["angle_deg"], float(condition["entry_speed_mps"]))
-    return out
 
 
 def success_counts(runs: pd.DataFrame, endpoint: str) -> pd.DataFrame:
@@ -167,6 +119,7 @@ def ladder_effects(runs: pd.DataFrame, points: Mapping[str, tuple[float, float]]
     baseline ``arm_a`` on ``endpoint`` with its cluster-bootstrap 95 % interval
     (``analysis.contrasts.contrast_table``, pairs with a time-base failure excluded), in
     speed order; columns ``LADDER_COLUMNS`` without ``eligible``."""
+    # deferred: analysis.contrasts loads scipy (~1.3 s); only ladder selections need it
     from analysis.contrasts import contrast_table
 
     ordered = sorted(points.items(), key=lambda kv: (kv[1][1], kv[0]))
@@ -213,12 +166,12 @@ def _point(row: pd.Series, keys: tuple[str, ...]) -> dict[str, Any]:
 def select(protocol, study_id: str, runs: pd.DataFrame) -> Selection:
     """The stage-1 selection of a boundary study: its declared rule applied to the scan
     summary (grid rule) or the per-speed effects (ladder rule) of its run table."""
-    block = protocol.studies[study_id]["boundary"]
-    rule = SelectionRule.from_protocol(block["selection"],
+    block = protocol.studies[study_id].boundary
+    rule = SelectionRule.from_protocol(block.selection,
                                        protocol.path(f"studies/{study_id}.yaml"),
                                        "boundary.selection")
-    points = design_points(protocol, study_id)
-    arm_a, arm_b, endpoint = block["baseline_arm"], block["treatment_arm"], block["endpoint"]
+    points = scan_points(protocol, study_id)
+    arm_a, arm_b, endpoint = block.baseline_arm, block.treatment_arm, block.endpoint
     if rule.kind == GRID_RULE:
         return largest_success_gap(scan_summary(runs, points, arm_a, arm_b, endpoint), rule)
     effects = ladder_effects(runs, points, arm_a, arm_b, endpoint,

@@ -8,8 +8,6 @@ from pipeline.calibration.selector_tables import (
     build,
     calibration_runs,
     digest,
-    point,
-    points,
     records,
 )
 
@@ -19,7 +17,5 @@ __all__ = [
     "build",
     "calibration_runs",
     "digest",
-    "point",
-    "points",
     "records",
 ]

@@ -15,27 +15,11 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from pipeline.protocol import platform
 from pipeline.protocol.canonical import sha256_of
+from pipeline.protocol.points import POINT_COLUMNS, calibration_points
 
 TABLES = ("calmap", "outcome", "baseline")
 """The tables a calibration study yields, in build order."""
-POINT_COLUMNS = ("profile_class", "angle_deg", "speed_mps")
-
-
-def point(protocol, classes: dict[str, str], condition: dict) -> dict[str, Any]:
-    """The calibration point of a condition (class None if its terrain has no class)."""
-    terrain = platform.resolve_terrain(protocol.terrain, condition["terrain"],
-                                       condition.get("terrain_overrides"))
-    return {"profile_class": classes.get(condition["terrain"]),
-            "angle_deg": terrain["angle_deg"], "speed_mps": float(condition["entry_speed_mps"])}
-
-
-def points(protocol, study_id: str) -> dict[str, dict[str, Any]]:
-    """Condition id -> calibration point, for every condition of a calibration study."""
-    study = protocol.studies[study_id]
-    classes = study["calibration"]["profile_classes"]
-    return {c["id"]: point(protocol, classes, c) for c in study["conditions"]}
 
 
 def calibration_runs(protocol, study_id: str, runs: pd.DataFrame) -> tuple[pd.DataFrame, int]:
@@ -48,7 +32,7 @@ def calibration_runs(protocol, study_id: str, runs: pd.DataFrame) -> tuple[pd.Da
     the pair of an excluded run then lacks an arm and drops out of the paired tables.
     """
     keyed = runs.copy()
-    table = pd.DataFrame.from_dict(points(protocol, study_id), orient="index")
+    table = pd.DataFrame.from_dict(calibration_points(protocol, study_id), orient="index")
     for column in POINT_COLUMNS:
         keyed[column] = keyed["condition"].map(table[column])
     keyed["action"] = keyed["controller_action"]
@@ -68,7 +52,7 @@ def build(protocol, study_id: str, runs: pd.DataFrame, table: str) -> pd.DataFra
     from sim.control.calmap import CalMap
     from sim.control.outcome import OutcomeParams, OutcomeRule, OutcomeTable
 
-    rule = OutcomeRule(**protocol.studies[study_id]["calibration"]["outcome_rule"])
+    rule = OutcomeRule(**protocol.studies[study_id].calibration.outcome_rule)
     builders = {
         "calmap": lambda: CalMap.from_calibration(runs),
         "outcome": lambda: OutcomeTable.from_calibration(runs, OutcomeParams(rule=rule)),

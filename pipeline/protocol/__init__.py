@@ -2,8 +2,14 @@
 
 Modules (one concern each):
 
-- ``loader``: parse the profile's closure, validate it against the JSON Schemas, build the
-  ``Protocol`` (its public names are re-exported here);
+- ``loader``: parse the profile's closure, validate it, build the ``Protocol`` (its public
+  names are re-exported here, with those of ``schemas``);
+- ``model``: the typed, frozen objects the protocol is read through (``Study``, ``Arm``,
+  ``Condition``, ``Family``, ``Controller``, ...);
+- ``schemas``: the JSON Schemas and the validation that names file, field and rule;
+- ``points``: a condition's design point and calibration point;
+- ``selection_rule``: a boundary study's stage-1 selection rule as declared;
+- ``lockfile``: reading and writing the prereg and stage-2 locks;
 - ``strict_yaml``: the YAML parser protocol files are read with (duplicate keys refused);
 - ``rules``: the semantic rules JSON Schema cannot express (ids, arms, contrasts, ...);
 - ``located``: located conditions, resolved from the stage-2 lock at load;
@@ -16,17 +22,13 @@ Modules (one concern each):
 
 from pipeline.protocol.loader import (
     PROTOCOL_DIR,
-    SCHEMA_DIR,
     SHARED_FILES,
     Protocol,
     available_profiles,
-    format_path,
     load,
-    load_schema,
     parse_file,
-    schema_name,
-    validate,
 )
+from pipeline.protocol.schemas import SCHEMA_DIR, format_path, load_schema, schema_name, validate
 
 __all__ = [
     "PROTOCOL_DIR",

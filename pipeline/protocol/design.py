@@ -14,6 +14,7 @@ claim needs p_holm < alpha).
 """
 
 from pipeline.protocol.errors import ProtocolError
+from pipeline.protocol.model import Contrast, Family
 
 SIGN_FLIP, TUPLE_WILCOXON = "sign-flip", "wilcoxon-session-tuples"
 """The test of a contrast (the ``test`` column of ``analysis.contrasts`` rows; not imported
@@ -26,18 +27,18 @@ def min_attainable_p(sessions: int, alternative: str) -> float:
     return (2.0 if alternative == "two-sided" else 1.0) / 2.0**sessions
 
 
-def contrast_test(contrast: dict) -> str:
-    """The test of a claims-file contrast: Wilcoxon over session tuples across conditions
-    or studies, the sign-flip test at one condition."""
-    return TUPLE_WILCOXON if "conditions" in contrast or "terms" in contrast else SIGN_FLIP
+def contrast_test(contrast: Contrast) -> str:
+    """The test of a contrast: Wilcoxon over session tuples across conditions or studies,
+    the sign-flip test at one condition."""
+    return TUPLE_WILCOXON if contrast.across else SIGN_FLIP
 
 
-def contrast_sessions(protocol, family: dict, contrast: dict) -> int:
+def contrast_sessions(protocol, family: Family, contrast: Contrast) -> int:
     """S of a contrast's study; for a cross-study contrast the number of session tuples J,
     the smallest S of its terms' studies (session labels run 1..S in every study)."""
-    if "terms" in contrast:
-        return min(protocol.studies[t["study"]]["sessions"] for t in contrast["terms"])
-    return protocol.studies[family["study"]]["sessions"]
+    if contrast.terms is not None:
+        return min(protocol.studies[t.study].sessions for t in contrast.terms)
+    return protocol.studies[family.study].sessions
 
 
 def design_rows(protocol) -> list[dict]:
@@ -45,14 +46,14 @@ def design_rows(protocol) -> list[dict]:
     alpha = protocol.analysis["alpha"]
     rows = []
     for family_id, family in protocol.families.items():
-        size = len(family["contrasts"])
-        for index, contrast in enumerate(family["contrasts"]):
+        size = len(family.contrasts)
+        for index, contrast in enumerate(family.contrasts):
             sessions = contrast_sessions(protocol, family, contrast)
-            p_min = min_attainable_p(sessions, contrast["alternative"])
-            rows.append({"family": family_id, "index": index, "contrast": contrast["id"],
-                         "status": contrast["status"], "test": contrast_test(contrast),
+            p_min = min_attainable_p(sessions, contrast.alternative)
+            rows.append({"family": family_id, "index": index, "contrast": contrast.id,
+                         "status": contrast.status, "test": contrast_test(contrast),
                          "sessions": sessions, "family_size": size,
-                         "alternative": contrast["alternative"], "p_min": p_min,
+                         "alternative": contrast.alternative, "p_min": p_min,
                          "holm_bound": size * p_min, "reachable": size * p_min < alpha})
     return rows
 

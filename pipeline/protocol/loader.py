@@ -6,104 +6,22 @@ the study and claim files it selects; the closure is what the profile's hash cov
 (``Protocol.sha256``) and what ``prereg.lock`` freezes.
 """
 
-from dataclasses import dataclass, field
-from functools import cache, cached_property
+from dataclasses import dataclass, field, replace
+from functools import cached_property
 from pathlib import Path
 from typing import Any
 
-import jsonschema
 import yaml
 
 from pipeline.protocol import located as located_mod
-from pipeline.protocol import rules as semantics
-from pipeline.protocol import strict_yaml
+from pipeline.protocol import model, rules, strict_yaml
 from pipeline.protocol.canonical import sha256_of
 from pipeline.protocol.errors import ProtocolError
+from pipeline.protocol.schemas import load_schema, schema_name, validate
 
-SCHEMA_DIR = Path(__file__).resolve().parents[2] / "workflow" / "schemas"
 PROTOCOL_DIR = Path("protocol")
 SHARED_FILES = ("analysis.yaml", "controllers.yaml", "endpoints.yaml", "gates.yaml",
                 "noise.yaml", "paper.yaml", "terrain.yaml", "vehicle.yaml")
-
-
-def schema_name(rel: str) -> str:
-    """The schema (``workflow/schemas/<name>.schema.yaml``) a protocol file obeys."""
-    folder, _, stem = rel.rpartition("/")
-    return {"studies": "study", "claims": "claims", "profiles": "profile"}.get(
-        folder, stem.removesuffix(".yaml"))
-
-
-def load_schema(name: str) -> dict:
-    """One JSON Schema (YAML syntax) from ``SCHEMA_DIR``, parsed once per process and
-    file version (path, modification time): shared between callers, so read-only.
-    Loading a protocol validates about a hundred documents against a dozen schemas."""
-    path = SCHEMA_DIR / f"{name}.schema.yaml"
-    if not path.is_file():
-        raise ProtocolError(str(path), "", "schema file missing")
-    return _parsed_schema(path, path.stat().st_mtime_ns)
-
-
-@cache
-def _parsed_schema(path: Path, mtime_ns: int) -> dict:
-    """The parsed schema at ``path`` as of ``mtime_ns`` (the cache key's second part)."""
-    return yaml.load(path.read_text(encoding="utf-8"), Loader=strict_yaml.SAFE_LOADER)
-
-
-def format_path(parts) -> str:
-    """``['conditions', 0, 'id']`` -> ``conditions[0].id``."""
-    out = ""
-    for part in parts:
-        out += f"[{part}]" if isinstance(part, int) else (f".{part}" if out else str(part))
-    return out
-
-
-def _error_field(error: jsonschema.ValidationError) -> str:
-    """Field path of a schema error; a missing or extra key is named itself."""
-    parts = list(error.absolute_path)
-    if error.validator == "required" and isinstance(error.instance, dict):
-        missing = [k for k in error.validator_value if k not in error.instance]
-        parts += missing[:1]
-    elif error.validator == "additionalProperties" and isinstance(error.instance, dict):
-        allowed = set(error.schema.get("properties", {}))
-        extra = sorted(k for k in error.instance if k not in allowed)
-        parts += extra[:1]
-    return format_path(parts)
-
-
-def _most_relevant(error: jsonschema.ValidationError) -> jsonschema.ValidationError:
-    """Descend into a oneOf/anyOf error: the branch whose ``const`` discriminators hold
-    and which has the fewest errors explains the failure best."""
-    while error.context:
-        branches: dict[Any, list] = {}
-        for sub in error.context:
-            branches.setdefault(sub.schema_path[0], []).append(sub)
-        viable = [errs for errs in branches.values()
-                  if not any(e.validator == "const" for e in errs)]
-        if not viable:
-            return jsonschema.exceptions.best_match([error])
-        errs = min(viable, key=len)
-        error = sorted(errs, key=lambda e: (format_path(e.absolute_path), e.validator))[0]
-    return error
-
-
-def _error_detail(error: jsonschema.ValidationError) -> str:
-    """Message of a schema error. A ``not`` error ("X should not be valid under ...") is
-    stated by the ``description`` of its schema when it has one."""
-    description = error.schema.get("description") if isinstance(error.schema, dict) else None
-    if error.validator == "not" and description:
-        return f"{description} (got {error.instance!r})"
-    return error.message
-
-
-def validate(document: Any, schema: dict, file: str) -> None:
-    """Raise ``ProtocolError`` for the first (by field path) schema violation."""
-    validator = jsonschema.Draft202012Validator(schema)
-    errors = sorted(validator.iter_errors(document),
-                    key=lambda e: (format_path(e.absolute_path), e.validator))
-    if errors:
-        best = _most_relevant(max(errors, key=jsonschema.exceptions.relevance))
-        raise ProtocolError(file, _error_field(best), f"schema rule '{best.validator}'",
-                            _error_detail(best))
 
 
 def parse_file(root: Path, rel: str) -> Any:
@@ -124,11 +42,17 @@ def parse_file(root: Path, rel: str) -> Any:
 
 @dataclass(frozen=True)
 class Protocol:
-    """A validated protocol profile: ``documents`` maps closure paths to content;
+    """A validated protocol profile.
+
+    ``documents`` maps closure paths to their parsed content: what the hash covers and
+    what the semantic rules (``pipeline.protocol.rules``, through the ``*_docs``
+    accessors) check. Everything else reads the typed objects built from them once
+    (``pipeline.protocol.model``): ``studies``, ``families``, ``controllers``, ``replays``.
     ``stage2_selections`` is the ``selections`` of the stage-2 lock at ``stage2_lock``
     when loaded (not part of the hash: it resolves located conditions,
-    ``pipeline.protocol.located``); None means no lock was read (every located condition
-    pending)."""
+    ``pipeline.protocol.located``); a ``stage2_lock`` of None means none was read (every
+    located condition pending).
+    """
 
     profile: str
     root: Path
@@ -142,7 +66,7 @@ class Protocol:
 
     @cached_property
     def sha256(self) -> str:
-        """Canonical hash of the closure (see ``pipeline.canonical``)."""
+        """Canonical hash of the closure (see ``pipeline.protocol.canonical``)."""
         return sha256_of(self.documents)
 
     @cached_property
@@ -150,15 +74,32 @@ class Protocol:
         """Canonical hash of every closure file."""
         return {rel: sha256_of(doc) for rel, doc in sorted(self.documents.items())}
 
+    # -- the parsed documents, for the semantic rules only
     @property
     def profile_doc(self) -> dict:
         return self.documents[f"profiles/{self.profile}.yaml"]
 
     @property
-    def declared_studies(self) -> dict[str, dict]:
-        """Selected studies by id, in profile order, as written (located conditions
-        unresolved): what the semantic checks read."""
+    def study_docs(self) -> dict[str, dict]:
+        """Selected study files by id, in profile order, as parsed."""
         return {s: self.documents[f"studies/{s}.yaml"] for s in self.profile_doc["studies"]}
+
+    @property
+    def family_docs(self) -> dict[str, dict]:
+        """Selected claim-family files by id, in profile order, as parsed."""
+        return {c: self.documents[f"claims/{c}.yaml"] for c in self.profile_doc["claims"]}
+
+    @property
+    def controller_docs(self) -> dict[str, dict]:
+        """``controllers.yaml``'s controllers by id, as parsed."""
+        return self.documents["controllers.yaml"]["controllers"]
+
+    # -- the typed protocol
+    @cached_property
+    def declared_studies(self) -> dict[str, model.Study]:
+        """Selected studies by id, in profile order, as written (located conditions
+        unresolved)."""
+        return {s: model.Study.from_doc(doc) for s, doc in self.study_docs.items()}
 
     @cached_property
     def located(self) -> dict[tuple[str, str], located_mod.Located]:
@@ -166,108 +107,125 @@ class Protocol:
         return located_mod.resolve(self, self.stage2_selections)
 
     @cached_property
-    def studies(self) -> dict[str, dict]:
+    def studies(self) -> dict[str, model.Study]:
         """Selected studies by id, in profile order, as run: a resolved located condition
         carries the chosen stage-1 terrain and speed, a pending or point-less one is left
-        out (``pipeline.located``)."""
+        out (``pipeline.protocol.located``)."""
         out = {}
         for study_id, study in self.declared_studies.items():
-            if any(located_mod.is_located(c) for c in study["conditions"]):
-                study = {**study, "conditions": located_mod.resolved_conditions(
-                    self, study_id, self.located)}
+            if study.has_located:
+                study = replace(study, conditions=tuple(located_mod.resolved_conditions(
+                    self, study_id, self.located)))
             out[study_id] = study
         return out
+
+    @cached_property
+    def families(self) -> dict[str, model.Family]:
+        """Selected claim families by id, in profile order (both kinds: ``study`` and
+        cross-study ``studies``)."""
+        return {f: model.Family.from_doc(doc) for f, doc in self.family_docs.items()}
+
+    @cached_property
+    def controllers(self) -> dict[str, model.Controller]:
+        return {c: model.Controller.from_doc(c, doc) for c, doc in self.controller_docs.items()}
+
+    @cached_property
+    def replays(self) -> tuple[model.Replay, ...]:
+        """The profile's replay entries, in profile order."""
+        return tuple(model.Replay.from_doc(e) for e in self.profile_doc.get("replays", []))
 
     @property
     def calibration_studies(self) -> list[str]:
         """Selected studies with a ``calibration`` block, in profile order."""
-        return [s for s, doc in self.studies.items() if "calibration" in doc]
+        return [s for s, study in self.studies.items() if study.calibration is not None]
 
     @property
     def perturbation_studies(self) -> list[str]:
         """Selected calibration studies that declare a selector perturbation audit
         (``calibration.perturbation_audit``), in profile order."""
         return [s for s in self.calibration_studies
-                if "perturbation_audit" in self.studies[s]["calibration"]]
+                if self.studies[s].calibration.perturbation_audit is not None]
 
     @property
     def branch_fidelity_studies(self) -> list[str]:
         """Selected calibration studies that declare a selector branch-fidelity audit
         (``calibration.branch_fidelity``), in profile order."""
         return [s for s in self.calibration_studies
-                if "branch_fidelity" in self.studies[s]["calibration"]]
+                if self.studies[s].calibration.branch_fidelity is not None]
 
     @property
     def gate_studies(self) -> list[str]:
         """Selected calibration studies that yield the speed gate's table
-        (``calibration.gate_rule``, ``pipeline.gatetable``), in profile order."""
+        (``calibration.gate_rule``, ``pipeline.calibration.gatetable``), in profile order."""
         return [s for s in self.calibration_studies
-                if "gate_rule" in self.studies[s]["calibration"]]
+                if self.studies[s].calibration.gate_rule is not None]
 
     @property
     def calibrated_studies(self) -> list[str]:
         """Selected studies whose selector or speed-gated arms embed a calibration
         (``calibrated_by``)."""
-        return [s for s, doc in self.studies.items() if "calibrated_by" in doc]
+        return [s for s, study in self.studies.items() if study.calibrated_by is not None]
 
     @property
     def selector_studies(self) -> list[str]:
         """Selected calibrated studies with a selector arm (they yield decisions.parquet)."""
         return [s for s in self.calibrated_studies
-                if any(self.controllers[a["controller"]]["action"] == "selector"
-                       for a in self.studies[s]["arms"])]
+                if any(self.controllers[a.controller].action == "selector"
+                       for a in self.studies[s].arms)]
 
     @property
     def boundary_studies(self) -> list[str]:
         """Selected studies with a ``boundary`` block (stage-1 scans), in profile order."""
-        return [s for s, doc in self.studies.items() if "boundary" in doc]
-
-    @property
-    def families(self) -> dict[str, dict]:
-        """Selected claim families by id, in profile order (both kinds: ``study`` and
-        cross-study ``studies``)."""
-        return {c: self.documents[f"claims/{c}.yaml"] for c in self.profile_doc["claims"]}
+        return [s for s, study in self.studies.items() if study.boundary is not None]
 
     @property
     def cross_study_families(self) -> list[str]:
         """Selected cross-study families (``studies``, contrasts with ``terms``), in
         profile order."""
-        return [f for f, doc in self.families.items() if "studies" in doc]
+        return [f for f, family in self.families.items() if family.is_cross_study]
 
-    @property
-    def controllers(self) -> dict[str, dict]:
-        return self.documents["controllers.yaml"]["controllers"]
+    @cached_property
+    def noise_models(self) -> model.FrozenMap:
+        """``noise.yaml``'s models by id (distributions of the nuisance draws)."""
+        return model.freeze(self.documents["noise.yaml"]["models"])
 
-    @property
-    def noise_models(self) -> dict[str, dict]:
-        return self.documents["noise.yaml"]["models"]
+    @cached_property
+    def gate_sets(self) -> model.FrozenMap:
+        """``gates.yaml``'s gate sets by id (the integrity gates of a contrast)."""
+        return model.freeze(self.documents["gates.yaml"]["gate_sets"])
 
-    @property
-    def gate_sets(self) -> dict[str, dict]:
-        return self.documents["gates.yaml"]["gate_sets"]
+    @cached_property
+    def analysis(self) -> model.FrozenMap:
+        """``analysis.yaml``: alpha, resamples and the statistics' settings."""
+        return model.freeze(self.documents["analysis.yaml"])
 
-    @property
-    def analysis(self) -> dict:
-        return self.documents["analysis.yaml"]
+    @cached_property
+    def endpoints(self) -> model.FrozenMap:
+        """``endpoints.yaml``: the endpoint definitions' parameters."""
+        return model.freeze(self.documents["endpoints.yaml"])
 
-    @property
-    def endpoints(self) -> dict:
-        return self.documents["endpoints.yaml"]
+    @cached_property
+    def vehicle(self) -> model.FrozenMap:
+        """``vehicle.yaml``: the platform's parameters (docs/platform.md)."""
+        return model.freeze(self.documents["vehicle.yaml"])
 
-    @property
-    def vehicle(self) -> dict:
-        return self.documents["vehicle.yaml"]
+    @cached_property
+    def paper(self) -> model.FrozenMap:
+        """``paper.yaml``: the paper's headline claims and their numbers (the report's
+        claims table)."""
+        return model.freeze(self.documents["paper.yaml"])
 
-    @property
-    def terrain(self) -> dict:
-        return self.documents["terrain.yaml"]
+    @cached_property
+    def terrain(self) -> model.FrozenMap:
+        """``terrain.yaml``: the terrain profiles (docs/platform.md)."""
+        return model.freeze(self.documents["terrain.yaml"])
 
     def contrasts(self, study: str) -> list[dict]:
-        """Contrast specs (docs/interfaces.md section 5) of the study's families: the
+        """Contrast specs (docs/interfaces.md, contrast specs) of the study's families: the
         contrast's fields as written (``arm_a``/``arm_b`` or ``weights``), its family and
-        its gate set resolved from gates.yaml."""
+        its gate set resolved from gates.yaml; plain dicts, the statistics' input."""
         return [spec for family_id, family in self.families.items()
-                if family.get("study") == study for spec in self._specs(family_id)]
+                if family.study == study for spec in self._specs(family_id)]
 
     def cross_study_contrasts(self, family_id: str) -> list[dict]:
         """Contrast specs of one cross-study family (``terms`` as written; family and
@@ -276,10 +234,10 @@ class Protocol:
 
     def _specs(self, family_id: str) -> list[dict]:
         specs = []
-        for contrast in self.families[family_id]["contrasts"]:
-            spec = {k: v for k, v in contrast.items() if k != "gates"}
+        for contrast in self.families[family_id].contrasts:
+            spec = {k: v for k, v in contrast.as_record().items() if k != "gates"}
             spec["family"] = family_id
-            spec["gates"] = dict(self.gate_sets[contrast["gates"]])
+            spec["gates"] = model.thaw(self.gate_sets[contrast.gates])
             specs.append(spec)
         return specs
 
@@ -314,5 +272,5 @@ def load(profile: str, root: Path = PROTOCOL_DIR, stage2_lock: Path | None = Non
     selections = located_mod.read_stage2_lock(stage2_lock)["selections"]
     protocol = Protocol(profile, root, documents, selections,
                         Path(stage2_lock) if stage2_lock is not None else None)
-    semantics.check(protocol)
+    rules.check(protocol)
     return protocol

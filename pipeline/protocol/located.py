@@ -18,16 +18,15 @@ refused (the protocol was re-frozen after the lock).
 """
 
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
 from pipeline.protocol import lockfile
 from pipeline.protocol.errors import ProtocolError
+from pipeline.protocol.model import Condition
 
 RESOLVED, NO_POINT, PENDING = "resolved", "none", "pending"
-CONDITION_FIELDS = ("terrain", "terrain_overrides", "entry_speed_mps")
-"""The fields a located condition takes from the chosen stage-1 condition."""
 
 
 @dataclass(frozen=True)
@@ -58,6 +57,7 @@ def read_stage2_lock(path: Path | None) -> dict[str, Any]:
 
 
 def is_located(condition: Mapping) -> bool:
+    """Whether a condition as parsed (a study file's mapping) is a located one."""
     return "located_from" in condition
 
 
@@ -70,7 +70,7 @@ def check_source(protocol, study_id: str, index: int) -> str:
     """The boundary study a located condition names; refused unless it is another study of
     the profile with a ``boundary`` block."""
     study = protocol.declared_studies[study_id]
-    source = study["conditions"][index]["located_from"]
+    source = study.conditions[index].located_from
     file = protocol.path(f"studies/{study_id}.yaml")
     where = f"conditions[{index}].located_from"
     if source == study_id:
@@ -79,7 +79,7 @@ def check_source(protocol, study_id: str, index: int) -> str:
     if source not in protocol.declared_studies:
         raise ProtocolError(file, where, "unknown study",
                             f"'{source}' is not a study of profile '{protocol.profile}'")
-    if "boundary" not in protocol.declared_studies[source]:
+    if protocol.declared_studies[source].boundary is None:
         raise ProtocolError(file, where, "not a boundary study",
                             f"'{source}' has no boundary block (stage-1 selection rule)")
     return source
@@ -91,22 +91,22 @@ def resolve(protocol, selections: Mapping[str, Any]) -> dict[tuple[str, str], Lo
     another protocol hash or naming a condition the boundary study does not have."""
     out = {}
     for study_id, study in protocol.declared_studies.items():
-        for index, condition in enumerate(study["conditions"]):
-            if not is_located(condition):
+        for index, condition in enumerate(study.conditions):
+            if not condition.is_located:
                 continue
             source = check_source(protocol, study_id, index)
             key = lock_key(protocol.profile, source)
             entry = selections.get(key)
             if entry is None:
-                out[study_id, condition["id"]] = Located(
-                    study_id, condition["id"], source, PENDING,
+                out[study_id, condition.id] = Located(
+                    study_id, condition.id, source, PENDING,
                     f"stage 1 '{source}' is not locked yet (the stage-2 lock has no "
                     f"entry '{key}')", None, None)
                 continue
             _check_entry(protocol, key, entry, source)
             chosen = entry["chosen"]
-            out[study_id, condition["id"]] = Located(
-                study_id, condition["id"], source,
+            out[study_id, condition.id] = Located(
+                study_id, condition.id, source,
                 RESOLVED if chosen is not None else NO_POINT, entry["reason"],
                 chosen["condition"] if chosen is not None else None, entry["stage1_sha256"])
     return out
@@ -120,30 +120,28 @@ def _check_entry(protocol, key: str, entry: Mapping, source: str) -> None:
                             f"locked under {entry['protocol_sha256']}, now {protocol.sha256}; "
                             "removing the entry reruns stage 1 and is a deviation to record")
     chosen = entry["chosen"]
-    conditions = {c["id"] for c in protocol.declared_studies[source]["conditions"]}
+    conditions = set(protocol.declared_studies[source].condition_ids)
     if chosen is not None and chosen.get("condition") not in conditions:
         raise ProtocolError(lock, f"selections.{key}.chosen.condition", "unknown condition",
                             f"{chosen.get('condition')!r} is not a condition of '{source}'")
 
 
 def resolved_conditions(protocol, study_id: str,
-                        located: Mapping[tuple[str, str], Located]) -> list[dict]:
+                        located: Mapping[tuple[str, str], Located]) -> list[Condition]:
     """The conditions a study runs: declared ones as they are; a resolved located one with
-    the chosen stage-1 condition's terrain and speed (plus ``located_from`` and
+    the chosen stage-1 condition's terrain, overrides and speed (and ``located_from`` and
     ``stage1_condition``); a pending or point-less located one left out."""
     out = []
-    for condition in protocol.declared_studies[study_id]["conditions"]:
-        if not is_located(condition):
+    for condition in protocol.declared_studies[study_id].conditions:
+        if not condition.is_located:
             out.append(condition)
             continue
-        state = located[study_id, condition["id"]]
+        state = located[study_id, condition.id]
         if state.status != RESOLVED:
             continue
-        stage1 = next(c for c in protocol.declared_studies[state.source]["conditions"]
-                      if c["id"] == state.stage1_condition)
-        out.append({"id": condition["id"],
-                    **{k: stage1[k] for k in CONDITION_FIELDS if k in stage1},
-                    "located_from": state.source, "stage1_condition": state.stage1_condition})
+        stage1 = protocol.declared_studies[state.source].condition(state.stage1_condition)
+        out.append(replace(stage1, id=condition.id, located_from=state.source,
+                           stage1_condition=state.stage1_condition))
     return out
 
 

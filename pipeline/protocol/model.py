@@ -5,8 +5,9 @@ semantic rules (``pipeline.protocol.rules``), then builds these objects; no code
 the loader and the rules reads the parsed YAML. Field names are those of the protocol
 files (docs/protocol.md), so ``study.pairs_per_session`` is the file's
 ``pairs_per_session``. Open-ended parameter trees (controller params, vehicle and terrain
-overrides, the selection rule's fields) are ``FrozenMap``: read-only, and a plain ``dict``
-again when deep-copied, so they merge and serialise as the session spec needs.
+overrides, the selection rule's fields) are ``FrozenMap`` and ``FrozenList``: read-only,
+equal to the dicts and lists they froze, and plain ones again when deep-copied, so they
+merge and serialise as the session spec needs.
 """
 
 import copy
@@ -38,12 +39,34 @@ class FrozenMap(dict):
     __hash__ = None  # mutable-looking mappings are not hashable
 
 
+class FrozenList(list):
+    """A read-only ``list`` (the protocol's sequences): equal to the list it froze, JSON
+    encodes it as an array, and ``copy.deepcopy`` returns a plain, mutable ``list``."""
+
+    def _refuse(self, *args: Any, **kwargs: Any):
+        raise TypeError("protocol values are read-only (FrozenList)")
+
+    __setitem__ = __delitem__ = __iadd__ = __imul__ = _refuse
+    append = extend = insert = pop = remove = clear = sort = reverse = _refuse
+
+    def __deepcopy__(self, memo: dict) -> list:
+        return [copy.deepcopy(v, memo) for v in self]
+
+    def __copy__(self) -> list:
+        return list(self)
+
+    def __reduce__(self):
+        return (list, (list(self),))
+
+    __hash__ = None
+
+
 def freeze(value: Any) -> Any:
-    """``value`` with every mapping a ``FrozenMap`` and every list a tuple."""
+    """``value`` with every mapping a ``FrozenMap`` and every list a ``FrozenList``."""
     if isinstance(value, Mapping):
         return FrozenMap({k: freeze(v) for k, v in value.items()})
     if isinstance(value, list | tuple):
-        return tuple(freeze(v) for v in value)
+        return FrozenList(freeze(v) for v in value)
     return value
 
 
@@ -117,70 +140,29 @@ class Condition:
 
 
 @dataclass(frozen=True)
-class OutcomeRule:
-    """A preset is eligible at a calibration point iff k_preset - k_dart >=
-    ``min_success_difference`` and k_preset / n_preset >= ``min_preset_rate`` (paper
-    Sec. III-C, post-touchdown criterion)."""
-
-    min_success_difference: int
-    min_preset_rate: float
-
-
-@dataclass(frozen=True)
-class GateRule:
-    """A calibration point is feasible for the DART speed gate iff at least
-    ``min_success_rate`` of its DART-arm runs land, and, if given, first-contact pitch is
-    within ``max_landing_pitch_error_deg`` of the landing surface (our thresholds)."""
-
-    min_success_rate: float
-    max_landing_pitch_error_deg: float | None = None
-
-
-@dataclass(frozen=True)
-class PerturbationAudit:
-    """The selector perturbation audit of a calibration study (paper Sec. V): the named
-    selector's decision over a grid of angle- and speed-estimate errors."""
-
-    controller: str
-    params: FrozenMap
-    angle_error_deg: tuple[float, ...]
-    speed_error_mps: tuple[float, ...]
-
-
-@dataclass(frozen=True)
-class BranchFidelityAudit:
-    """The selector branch-fidelity audit of a calibration study (paper Sec. V): the named
-    joint selector's branch on a query suite against the specified branch."""
-
-    controller: str
-    params: FrozenMap
-    boundary_inset: float
-
-
-@dataclass(frozen=True)
 class CalibrationBlock:
-    """What makes a study a calibration study: its ramp-profile classes and the rules that
-    turn its run table into the selector's and the speed gate's tables."""
+    """What makes a study a calibration study (paper Sec. III-C): its ramp-profile classes
+    (terrain profile -> class, the key of the selector's tables) and the rule blocks that
+    turn its run table into tables, each read by its stage into that stage's rule object:
+    ``outcome_rule`` (the selector's outcome evidence), ``gate_rule`` (the DART speed
+    gate, ``pipeline.calibration.gatetable.GateRule``), ``perturbation_audit`` and
+    ``branch_fidelity`` (the query-only audits, ``pipeline.audits``)."""
 
     profile_classes: FrozenMap
-    outcome_rule: OutcomeRule
-    gate_rule: GateRule | None = None
-    perturbation_audit: PerturbationAudit | None = None
-    branch_fidelity: BranchFidelityAudit | None = None
+    outcome_rule: FrozenMap
+    gate_rule: FrozenMap | None = None
+    perturbation_audit: FrozenMap | None = None
+    branch_fidelity: FrozenMap | None = None
 
     @classmethod
     def from_doc(cls, doc: Mapping) -> "CalibrationBlock":
-        gate = doc.get("gate_rule")
-        audit = doc.get("perturbation_audit")
-        fidelity = doc.get("branch_fidelity")
-        return cls(
-            freeze(doc["profile_classes"]), OutcomeRule(**doc["outcome_rule"]),
-            GateRule(**gate) if gate is not None else None,
-            PerturbationAudit(audit["controller"], freeze(audit.get("params", {})),
-                              tuple(audit["angle_error_deg"]),
-                              tuple(audit["speed_error_mps"])) if audit is not None else None,
-            BranchFidelityAudit(fidelity["controller"], freeze(fidelity.get("params", {})),
-                                fidelity["boundary_inset"]) if fidelity is not None else None)
+        return cls(freeze(doc["profile_classes"]), freeze(doc["outcome_rule"]),
+                   _map(doc, "gate_rule"), _map(doc, "perturbation_audit"),
+                   _map(doc, "branch_fidelity"))
+
+    def as_record(self) -> dict[str, Any]:
+        """The block as the study file gives it (plain JSON; absent blocks left out)."""
+        return {name: thaw(value) for name, value in vars(self).items() if value is not None}
 
 
 @dataclass(frozen=True)
@@ -257,15 +239,72 @@ class Study:
 
 
 @dataclass(frozen=True)
+class Term:
+    """One term of a cross-study contrast: weight x (arm_a - arm_b) effect of a condition
+    of a study."""
+
+    study: str
+    condition: str
+    arm_a: str
+    arm_b: str
+    weight: float
+
+
+@dataclass(frozen=True)
+class Contrast:
+    """One prespecified contrast of a claim family (docs/statistics.md): at one
+    ``condition`` either arm_a - arm_b or a zero-sum ``weights`` combination of arms;
+    across ``conditions`` a zero-sum combination of arm_a - arm_b effects; across studies
+    a zero-sum sum of ``terms``. ``gates`` names a gate set of ``gates.yaml``."""
+
+    id: str
+    status: str
+    endpoint: str
+    alternative: str
+    gates: str
+    condition: str | None = None
+    arm_a: str | None = None
+    arm_b: str | None = None
+    weights: FrozenMap | None = None
+    conditions: FrozenMap | None = None
+    terms: tuple[Term, ...] | None = None
+
+    @property
+    def confirmatory(self) -> bool:
+        return self.status == "confirmatory"
+
+    @property
+    def across(self) -> bool:
+        """Whether the contrast combines several conditions or studies (tested over
+        session tuples, not at one condition)."""
+        return self.conditions is not None or self.terms is not None
+
+    def as_record(self) -> dict[str, Any]:
+        """The contrast as the claims file gives it (plain JSON; absent fields left out)."""
+        out = {}
+        for name, value in vars(self).items():
+            if value is None:
+                continue
+            out[name] = [vars(t) for t in value] if name == "terms" else thaw(value)
+        return out
+
+    @classmethod
+    def from_doc(cls, doc: Mapping) -> "Contrast":
+        terms = doc.get("terms")
+        return cls(doc["id"], doc["status"], doc["endpoint"], doc["alternative"], doc["gates"],
+                   doc.get("condition"), doc.get("arm_a"), doc.get("arm_b"),
+                   _map(doc, "weights"), _map(doc, "conditions"),
+                   tuple(Term(**t) for t in terms) if terms is not None else None)
+
+
+@dataclass(frozen=True)
 class Family:
     """One claim family (Holm within it; paper Sec. IV): the contrasts of one ``study``,
-    or of several ``studies`` (a cross-study family, every contrast a sum of terms).
-    ``contrasts`` are the files' contrast entries; ``Protocol.contrasts`` turns them into
-    the contrast specs the statistics read (docs/interfaces.md, contrast specs)."""
+    or of several ``studies`` (a cross-study family, every contrast a sum of terms)."""
 
     id: str
     description: str
-    contrasts: tuple[FrozenMap, ...]
+    contrasts: tuple[Contrast, ...]
     study: str | None = None
     studies: tuple[str, ...] = field(default=())
 
@@ -276,7 +315,7 @@ class Family:
     @classmethod
     def from_doc(cls, doc: Mapping) -> "Family":
         return cls(doc["family"], doc["description"],
-                   tuple(freeze(c) for c in doc["contrasts"]), doc.get("study"),
+                   tuple(Contrast.from_doc(c) for c in doc["contrasts"]), doc.get("study"),
                    tuple(doc.get("studies", ())))
 
 

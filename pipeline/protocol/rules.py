@@ -4,8 +4,7 @@ import copy
 import math
 from collections import Counter
 
-from pipeline import boundary, calibration
-from pipeline.protocol import located, platform
+from pipeline.protocol import located, model, platform, points, schemas, selection_rule
 from pipeline.protocol.errors import ProtocolError
 
 MIN_SESSIONS = 2
@@ -114,7 +113,7 @@ def check_study(protocol, study_id: str) -> None:
                                 f"'{condition['terrain']}' is not in "
                                 f"{protocol.path('terrain.yaml')}")
     for index, arm in enumerate(study["arms"]):
-        if arm["controller"] not in protocol.controllers:
+        if arm["controller"] not in protocol.controller_docs:
             raise ProtocolError(file, f"arms[{index}].controller", "unknown controller",
                                 f"'{arm['controller']}' is not in "
                                 f"{protocol.path('controllers.yaml')}")
@@ -127,15 +126,13 @@ def check_study(protocol, study_id: str) -> None:
 
 def check_overrides(protocol, study_id: str) -> None:
     """Study overrides must leave vehicle.yaml and terrain.yaml valid under their schemas."""
-    from pipeline import protocol as loader
-
     rel = f"studies/{study_id}.yaml"
     file = protocol.path(rel)
     study = protocol.documents[rel]
 
     def revalidate(document, schema_name, field):
         try:
-            loader.validate(document, loader.load_schema(schema_name), file)
+            schemas.validate(document, schemas.load_schema(schema_name), file)
         except ProtocolError as exc:
             raise ProtocolError(file, field, exc.rule,
                                 f"{exc.field}: {exc.detail} (after applying the overrides)"
@@ -156,7 +153,7 @@ def check_controllers(protocol) -> None:
     """Only a selector controller takes ``params.selector`` (the schema checks its keys);
     no controller sets ``params.gate_table``: the pipeline embeds it from the calibration's
     gate.parquet (a hand-written table would not be the calibration's)."""
-    for name, controller in protocol.controllers.items():
+    for name, controller in protocol.controller_docs.items():
         if controller["action"] != "selector" and "selector" in controller.get("params", {}):
             raise ProtocolError(protocol.path("controllers.yaml"),
                                 f"controllers.{name}.params.selector",
@@ -175,7 +172,7 @@ def check_seeds(protocol) -> None:
     calibration study and the studies it calibrates) share a session seed stream, even
     under a renaming of studies or conditions."""
     seen: dict[int, str] = {}
-    for study_id, study in protocol.declared_studies.items():
+    for study_id, study in protocol.study_docs.items():
         if study["seed"] in seen:
             raise ProtocolError(protocol.path(f"studies/{study_id}.yaml"), "seed",
                                 "duplicate study seed",
@@ -198,7 +195,7 @@ def check_calibration(protocol, study_id: str) -> None:
                                 f"'{name}' is not in {protocol.path('terrain.yaml')}")
     seen: dict[tuple, str] = {}
     for index, condition in enumerate(study["conditions"]):
-        point = calibration.point(protocol, classes, condition)
+        point = points.calibration_point(protocol, classes, model.Condition.from_doc(condition))
         if point["profile_class"] is None:
             raise ProtocolError(file, f"conditions[{index}].terrain",
                                 "terrain has no profile class",
@@ -215,7 +212,7 @@ def check_calibration(protocol, study_id: str) -> None:
         seen[key] = condition["id"]
     actions: dict[str, str] = {}
     for index, arm in enumerate(study["arms"]):
-        controller = protocol.controllers[arm["controller"]]
+        controller = protocol.controller_docs[arm["controller"]]
         where, name = f"arms[{index}].controller", arm["controller"]
         if controller["action"] not in CALIBRATION_ACTIONS:
             raise ProtocolError(file, where, "calibration arms are neutral or a forced preset",
@@ -241,12 +238,12 @@ def _candidate_conditions(protocol, study_id: str):
     """(field, condition, note) of every condition a study may run: a declared one
     (field ``conditions[i].terrain``), and for a located one every condition of its
     boundary study (field ``conditions[i].located_from``), since any may be chosen."""
-    for index, condition in enumerate(protocol.declared_studies[study_id]["conditions"]):
+    for index, condition in enumerate(protocol.study_docs[study_id]["conditions"]):
         if not located.is_located(condition):
             yield f"conditions[{index}].terrain", condition, ""
             continue
         source = condition["located_from"]
-        for candidate in protocol.declared_studies[source]["conditions"]:
+        for candidate in protocol.study_docs[source]["conditions"]:
             yield (f"conditions[{index}].located_from", candidate,
                    f" (condition '{candidate['id']}' of boundary study '{source}', which "
                    "the located condition may take)")
@@ -261,7 +258,7 @@ def check_selector_study(protocol, study_id: str) -> None:
     rel = f"studies/{study_id}.yaml"
     file = protocol.path(rel)
     study = protocol.documents[rel]
-    controllers = [protocol.controllers[arm["controller"]] for arm in study["arms"]]
+    controllers = [protocol.controller_docs[arm["controller"]] for arm in study["arms"]]
     selector_arms = [i for i, c in enumerate(controllers) if c["action"] == "selector"]
     gated_arms = [i for i, c in enumerate(controllers) if c["speed_gate"]]
     calibration_id = study.get("calibrated_by")
@@ -277,12 +274,12 @@ def check_selector_study(protocol, study_id: str) -> None:
         raise ProtocolError(file, "calibrated_by", "the study has no selector or speed-gated arm",
                             "remove calibrated_by or add an arm with a selector or speed-gated "
                             "controller")
-    if "calibration" not in protocol.declared_studies.get(calibration_id, {}):
+    if "calibration" not in protocol.study_docs.get(calibration_id, {}):
         raise ProtocolError(file, "calibrated_by", "unknown calibration study",
                             f"'{calibration_id}' is not a calibration study of profile "
                             f"'{protocol.profile}'")
-    classes = protocol.declared_studies[calibration_id]["calibration"]["profile_classes"]
-    calibrated = {p["profile_class"] for p in calibration.points(protocol,
+    classes = protocol.study_docs[calibration_id]["calibration"]["profile_classes"]
+    calibrated = {p["profile_class"] for p in points.calibration_points(protocol,
                                                                  calibration_id).values()}
     for where, condition, note in _candidate_conditions(protocol, study_id):
         cls = classes.get(condition["terrain"])
@@ -310,17 +307,17 @@ def check_gated_conditions(protocol, study_id: str, arm_id: str) -> None:
     reads the rows at exactly the condition's designed angle (``gatetable.gate_rows``): it
     interpolates in speed only, so another angle is refused here, not approximated."""
     file = protocol.path(f"studies/{study_id}.yaml")
-    calibration_id = protocol.declared_studies[study_id]["calibrated_by"]
-    block = protocol.declared_studies[calibration_id]["calibration"]
+    calibration_id = protocol.study_docs[study_id]["calibrated_by"]
+    block = protocol.study_docs[calibration_id]["calibration"]
     if "gate_rule" not in block:
         raise ProtocolError(file, "calibrated_by", "the calibration study has no gate_rule",
                             f"arm '{arm_id}' is speed-gated and embeds gate.parquet, which "
                             f"study '{calibration_id}' yields only with calibration.gate_rule")
     classes = block["profile_classes"]
     covered = {(p["profile_class"], p["angle_deg"])
-               for p in calibration.points(protocol, calibration_id).values()}
+               for p in points.calibration_points(protocol, calibration_id).values()}
     for where, condition, note in _candidate_conditions(protocol, study_id):
-        point = calibration.point(protocol, classes, condition)
+        point = points.calibration_point(protocol, classes, model.Condition.from_doc(condition))
         if point["angle_deg"] is None:
             raise ProtocolError(file, where, "a speed-gated arm needs a ramp angle",
                                 f"terrain '{condition['terrain']}'{note} has angle_deg null "
@@ -339,13 +336,11 @@ def _check_merged_selector(protocol, controller: str, params: dict, file: str,
     """``params`` deep-merged over selector ``controller``'s params must still satisfy the
     controllers schema's ``$defs.selector``; errors name ``<where>.selector.<key>``.
     Returns the merged ``selector`` mapping."""
-    from pipeline import protocol as loader
-
-    schema = loader.load_schema("controllers")
+    schema = schemas.load_schema("controllers")
     selector_schema = {"$defs": schema["$defs"], "$ref": "#/$defs/selector"}
-    merged = platform.deep_merge(protocol.controllers[controller].get("params", {}), params)
+    merged = platform.deep_merge(protocol.controller_docs[controller].get("params", {}), params)
     try:
-        loader.validate(merged.get("selector"), selector_schema, file)
+        schemas.validate(merged.get("selector"), selector_schema, file)
     except ProtocolError as exc:
         field = f"{where}.selector" + (f".{exc.field}" if exc.field else "")
         raise ProtocolError(file, field, exc.rule,
@@ -365,7 +360,7 @@ def _check_audited_selector(protocol, block: dict, file, where: str, offsets_rul
     satisfy the selector schema and leave the estimate offsets to the audit. Returns the
     merged ``params.selector``."""
     name = block["controller"]
-    controller = protocol.controllers.get(name)
+    controller = protocol.controller_docs.get(name)
     if controller is None:
         raise ProtocolError(file, f"{where}.controller", "unknown controller",
                             f"'{name}' is not in {protocol.path('controllers.yaml')}")
@@ -432,26 +427,27 @@ def check_boundary(protocol, study_id: str) -> None:
     block = study["boundary"]
     _check_arm_pair(block, ("baseline_arm", "treatment_arm"), {a["id"] for a in study["arms"]},
                     study_id, file, "boundary", "baseline and treatment arms must differ")
-    rule = boundary.SelectionRule.from_protocol(block["selection"], file, "boundary.selection")
-    points = boundary.design_points(protocol, study_id)
-    if rule.kind == boundary.GRID_RULE:
-        if block["endpoint"] not in boundary.ENDPOINTS:
+    rule = selection_rule.SelectionRule.from_protocol(block["selection"], file,
+                                                      "boundary.selection")
+    scan = points.scan_points(protocol, study_id)
+    if rule.kind == selection_rule.GRID_RULE:
+        if block["endpoint"] not in selection_rule.ENDPOINTS:
             raise ProtocolError(file, "boundary.endpoint",
                                 "a grid scan counts a binary success endpoint",
                                 f"'{block['endpoint']}' is not one of "
-                                f"{', '.join(boundary.ENDPOINTS)}")
-        keys = dict(points)
+                                f"{', '.join(selection_rule.ENDPOINTS)}")
+        keys = dict(scan)
         what = "grid point"
     else:
         _check_ladder_endpoint(block["endpoint"], file)
         if len({(c["terrain"], repr(c.get("terrain_overrides"))) for c in study["conditions"]}) > 1:
             raise ProtocolError(file, "conditions", "a speed ladder runs on one ramp",
                                 "every condition needs the same terrain and overrides")
-        keys = {c: p[1] for c, p in points.items()}
+        keys = {c: p[1] for c, p in scan.items()}
         what = "ladder speed"
     seen: dict = {}
     for index, (condition, key) in enumerate(keys.items()):
-        if rule.kind == boundary.GRID_RULE and key[0] is None:
+        if rule.kind == selection_rule.GRID_RULE and key[0] is None:
             raise ProtocolError(file, f"conditions[{index}].terrain",
                                 "a boundary grid point needs a ramp angle",
                                 f"terrain '{study['conditions'][index]['terrain']}' has "
@@ -482,10 +478,8 @@ def _property_enum(node, name: str) -> list:
 
 def _check_ladder_endpoint(endpoint: str, file: str) -> None:
     """A ladder's endpoint is a contrast endpoint (claims schema) that is not binary."""
-    from pipeline import protocol as loader
-
-    known = _property_enum(loader.load_schema("claims"), "endpoint")
-    if endpoint not in known or endpoint in (*boundary.ENDPOINTS, "tumble"):
+    known = _property_enum(schemas.load_schema("claims"), "endpoint")
+    if endpoint not in known or endpoint in (*selection_rule.ENDPOINTS, "tumble"):
         raise ProtocolError(file, "boundary.endpoint",
                             "a speed ladder takes a continuous contrast endpoint",
                             f"'{endpoint}' is binary or not a contrast endpoint")
@@ -503,7 +497,7 @@ def check_family(protocol, family_id: str, seen_contrasts: dict[str, str]) -> No
         raise ProtocolError(file, "study", "unknown study",
                             f"'{family['study']}' is not a study of profile "
                             f"'{protocol.profile}'")
-    study = protocol.declared_studies[family["study"]]
+    study = protocol.study_docs[family["study"]]
     conditions = {c["id"] for c in study["conditions"]}
     arms = {a["id"] for a in study["arms"]}
     for index, contrast in enumerate(family["contrasts"]):
@@ -601,7 +595,7 @@ def _check_term(protocol, family: dict, term: dict, file: str, at: str) -> None:
     if study_id not in family["studies"]:
         raise ProtocolError(file, f"{at}.study", "study not in the family",
                             f"'{study_id}' is not in studies ({', '.join(family['studies'])})")
-    study = protocol.declared_studies[study_id]
+    study = protocol.study_docs[study_id]
     conditions = {c["id"]: c for c in study["conditions"]}
     if term["condition"] not in conditions:
         raise ProtocolError(file, f"{at}.condition", "unknown condition",
@@ -632,11 +626,11 @@ def check_replays(protocol) -> None:
     seen: dict[tuple, int] = {}
     for index, replay in enumerate(protocol.profile_doc.get("replays", [])):
         where = f"replays[{index}]"
-        if replay["study"] not in protocol.declared_studies:
+        if replay["study"] not in protocol.study_docs:
             raise ProtocolError(file, f"{where}.study", "unknown study",
                                 f"'{replay['study']}' is not a study of profile "
                                 f"'{protocol.profile}'")
-        study = protocol.declared_studies[replay["study"]]
+        study = protocol.study_docs[replay["study"]]
         conditions = [c["id"] for c in study["conditions"]]
         if replay["condition"] not in conditions:
             raise ProtocolError(file, f"{where}.condition", "unknown condition",
@@ -683,7 +677,7 @@ def check(protocol) -> None:
     for study_id in protocol.boundary_studies:
         check_boundary(protocol, study_id)
     seen: dict[str, str] = {}
-    for family_id, family in protocol.families.items():
+    for family_id, family in protocol.family_docs.items():
         if "studies" in family:
             check_cross_study_family(protocol, family_id, seen)
         else:

@@ -15,23 +15,24 @@ import pandas as pd
 
 from pipeline import layout, tables
 from pipeline.protocol.errors import ProtocolError
+from pipeline.protocol.model import Replay
 
 
-def entries(protocol) -> list[dict]:
+def entries(protocol) -> list[Replay]:
     """The profile's replay entries, in profile order."""
-    return list(protocol.profile_doc.get("replays", []))
+    return list(protocol.replays)
 
 
-def path_of(entry: dict) -> str:
+def path_of(entry: Replay) -> str:
     """Output PNG of one entry (pipeline.layout.REPLAY)."""
-    return layout.REPLAY.format(**{k: entry[k] for k in ("study", "condition", "session",
-                                                         "pair")})
+    return layout.REPLAY.format(study=entry.study, condition=entry.condition,
+                                session=entry.session, pair=entry.pair)
 
 
-def find(protocol, study: str, condition: str, session: int, pair: int) -> dict:
+def find(protocol, study: str, condition: str, session: int, pair: int) -> Replay:
     """The entry for one (study, condition, session, pair); refused if none."""
     for entry in entries(protocol):
-        if (entry["study"], entry["condition"], entry["session"], entry["pair"]) == (
+        if (entry.study, entry.condition, entry.session, entry.pair) == (
                 study, condition, session, pair):
             return entry
     raise ProtocolError(protocol.path(f"profiles/{protocol.profile}.yaml"), "replays",
@@ -46,17 +47,17 @@ def recorded_events(row: dict, events: list[str]) -> dict:
             k in row or f"sim_{k}" in row}
 
 
-def caption(entry: dict) -> str:
+def caption(entry: Replay) -> str:
     """Which runs a replay shows and how it was made."""
-    return (f"Replay of study `{entry['study']}`, condition `{entry['condition']}`, session "
-            f"{entry['session']}, pair {entry['pair']}: arms {', '.join(entry['arms'])} "
+    return (f"Replay of study `{entry.study}`, condition `{entry.condition}`, session "
+            f"{entry.session}, pair {entry.pair}: arms {', '.join(entry.arms)} "
             "(one row each). Re-simulations of the recorded run specs (same seed-drawn "
             "nuisance), verified against the recorded events of the run table; side view "
             "(PyBullet TinyRenderer), frames at takeoff, apex, first contact and first "
             "contact + 0.5 s, labelled with time and pitch.")
 
 
-def render(protocol, entry: dict, spec_path: Path, runs_path: Path, out: Path) -> list[str]:
+def render(protocol, entry: Replay, spec_path: Path, runs_path: Path, out: Path) -> list[str]:
     """Re-simulate, verify and draw one entry; return the run ids drawn."""
     from sim import render as sim_render  # PyBullet and matplotlib: only replays pay
     from sim.spec import parse_run_spec
@@ -70,13 +71,13 @@ def render(protocol, entry: dict, spec_path: Path, runs_path: Path, out: Path) -
     tables.check_same_protocol(Path(runs_path), protocol)
     table = pd.read_parquet(runs_path)
     nuisance = (spec.get("session") or {}).get("nuisance")
-    runs = {r["meta"]["arm"]: r for r in spec["runs"] if r["meta"]["pair"] == entry["pair"]}
+    runs = {r["meta"]["arm"]: r for r in spec["runs"] if r["meta"]["pair"] == entry.pair}
     rows, drawn = [], []
-    for arm in entry["arms"]:
+    for arm in entry.arms:
         raw = runs.get(arm)
         if raw is None:
             raise ProtocolError(str(spec_path), "runs", "run missing",
-                                f"no run of arm '{arm}' in pair {entry['pair']}")
+                                f"no run of arm '{arm}' in pair {entry.pair}")
         match = table[table["run_id"] == raw["run_id"]]
         if len(match) != 1:
             raise ProtocolError(str(runs_path), "run_id", "recorded run missing",
@@ -100,7 +101,7 @@ def render(protocol, entry: dict, spec_path: Path, runs_path: Path, out: Path) -
         print(f"{run.run_id}: replay matches the record ({len(run.events)} events); "
               f"takeoff pitch {math.degrees(takeoff):+.2f} deg, first-contact pitch "
               f"{math.degrees(contact):+.2f} deg; {len(frames)} frames")
-    sim_render.strip(rows, out, f"{entry['study']} / {entry['condition']}, session "
-                                f"{entry['session']}, pair {entry['pair']} (re-simulated, "
+    sim_render.strip(rows, out, f"{entry.study} / {entry.condition}, session "
+                                f"{entry.session}, pair {entry.pair} (re-simulated, "
                                 "verified against the recorded events)")
     return drawn

@@ -65,9 +65,9 @@ def static_summaries(protocol, studies) -> dict[str, pd.DataFrame]:
     for study in studies.values():
         if not inputs.is_static_study(protocol, study.spec):
             continue
-        arms = {a["id"]: a["controller"] for a in study.spec["arms"]}
-        neutral = [a for a, c in arms.items() if protocol.controllers[c]["action"] == "neutral"
-                   and protocol.controllers[c]["airborne"] == "none"]
+        arms = {a.id: a.controller for a in study.spec.arms}
+        neutral = [a for a, c in arms.items() if protocol.controllers[c].action == "neutral"
+                   and protocol.controllers[c].airborne == "none"]
         if not neutral:
             continue
         settled = []
@@ -117,9 +117,8 @@ def stage2_rows(protocol) -> pd.DataFrame:
     for (study_id, condition), state in protocol.located.items():
         runs_at = ""
         if state.status == located_mod.RESOLVED:
-            c = next(c for c in protocol.studies[study_id]["conditions"]
-                     if c["id"] == condition)
-            runs_at = f"{c['terrain']} at {c['entry_speed_mps']:g} m/s"
+            c = protocol.studies[study_id].condition(condition)
+            runs_at = f"{c.terrain} at {c.entry_speed_mps:g} m/s"
         rows.append({"study": study_id, "condition": condition, "located_from": state.source,
                      "status": state.status, "stage1_condition": state.stage1_condition or "",
                      "runs_at": runs_at, "reason": state.reason})

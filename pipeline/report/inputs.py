@@ -12,8 +12,10 @@ from pathlib import Path
 import pandas as pd
 import pyarrow.parquet as pq
 
-from pipeline import calibration, layout, tables
+from pipeline import layout, tables
 from pipeline.calibration import gatetable
+from pipeline.protocol.model import Study
+from pipeline.protocol.points import calibration_point
 from pipeline.sessions import embedding
 
 
@@ -94,12 +96,12 @@ def load_gates(protocol) -> dict[str, GateTable]:
     for study_id in protocol.calibrated_studies:
         if gatetable.TABLE not in embedding.embedded_tables(protocol, study_id):
             continue
-        calibration_id = protocol.studies[study_id]["calibrated_by"]
-        classes = protocol.studies[calibration_id]["calibration"]["profile_classes"]
+        calibration_id = protocol.studies[study_id].calibrated_by
+        classes = protocol.studies[calibration_id].calibration.profile_classes
         path = Path(layout.CALIBRATION_TABLE.format(study=calibration_id,
                                                     table=gatetable.TABLE))
-        points = pd.DataFrame([calibration.point(protocol, classes, c)
-                               for c in protocol.studies[study_id]["conditions"]])
+        points = pd.DataFrame([calibration_point(protocol, classes, c)
+                               for c in protocol.studies[study_id].conditions])
         out[study_id] = GateTable(calibration_id, read_checked(path, protocol), points)
     return out
 
@@ -143,7 +145,7 @@ def load_cross_study(protocol) -> dict[str, pd.DataFrame]:
     out = {}
     for family_id in protocol.cross_study_families:
         path = Path(layout.FAMILY_EFFECTS.format(family=family_id))
-        studies = ", ".join(protocol.families[family_id]["studies"])
+        studies = ", ".join(protocol.families[family_id].studies)
         out[family_id] = read_checked(path, protocol).assign(study=studies)
     return out
 
@@ -174,17 +176,16 @@ def condition_table(protocol) -> pd.DataFrame:
     (terrain.yaml with the condition's overrides) and entry speed."""
     rows = []
     for study_id, study in protocol.studies.items():
-        for c in study["conditions"]:
-            terrain = {**protocol.terrain["profiles"][c["terrain"]],
-                       **c.get("terrain_overrides", {})}
-            rows.append({"study": study_id, "condition": c["id"], "terrain": c["terrain"],
+        for c in study.conditions:
+            terrain = {**protocol.terrain["profiles"][c.terrain], **(c.terrain_overrides or {})}
+            rows.append({"study": study_id, "condition": c.id, "terrain": c.terrain,
                          "profile": terrain["profile"], "angle_deg": terrain["angle_deg"],
                          "lip_radius_m": terrain["lip_radius_m"],
-                         "entry_speed_mps": float(c["entry_speed_mps"])})
+                         "entry_speed_mps": float(c.entry_speed_mps)})
     return pd.DataFrame(rows)
 
 
-def is_static_study(protocol, study: dict) -> bool:
+def is_static_study(protocol, study: Study) -> bool:
     """A settle study: every condition on flat ground at entry speed 0 (paper Table I)."""
-    return all(protocol.terrain["profiles"][c["terrain"]]["profile"] == "flat"
-               and c["entry_speed_mps"] == 0 for c in study["conditions"])
+    return all(protocol.terrain["profiles"][c.terrain]["profile"] == "flat"
+               and c.entry_speed_mps == 0 for c in study.conditions)

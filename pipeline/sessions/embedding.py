@@ -18,6 +18,8 @@ import pyarrow.parquet as pq
 from pipeline import calibration, layout, tables
 from pipeline.calibration import gatetable
 from pipeline.protocol.errors import ProtocolError
+from pipeline.protocol.model import Condition
+from pipeline.protocol.points import design_point
 
 
 def table_path(calibration_id: str, table: str) -> str:
@@ -28,10 +30,9 @@ def table_path(calibration_id: str, table: str) -> str:
 def embedded_tables(protocol, study_id: str) -> tuple[str, ...]:
     """The calibration tables a calibrated study's arms embed: calmap, outcome and baseline
     for a selector arm, gate for a speed-gated arm."""
-    controllers = [protocol.controllers[a["controller"]]
-                   for a in protocol.studies[study_id]["arms"]]
-    selector = any(c["action"] == "selector" for c in controllers)
-    gated = any(c["speed_gate"] for c in controllers)
+    controllers = [protocol.controllers[a.controller] for a in protocol.studies[study_id].arms]
+    selector = any(c.action == "selector" for c in controllers)
+    gated = any(c.speed_gate for c in controllers)
     return (*(calibration.TABLES if selector else ()), *((gatetable.TABLE,) if gated else ()))
 
 
@@ -39,7 +40,7 @@ def load(protocol, study_id: str) -> tuple[dict[str, list[dict]], dict[str, Any]
     """The calibration tables a calibrated study embeds (:func:`embedded_tables`) as row
     lists, and their provenance entry
     ``{"study": <calibration study>, "sha256": {<table>: <content hash>}}``."""
-    return load_tables(protocol, protocol.studies[study_id]["calibrated_by"],
+    return load_tables(protocol, protocol.studies[study_id].calibrated_by,
                        embedded_tables(protocol, study_id))
 
 
@@ -58,21 +59,21 @@ def load_tables(protocol, calibration_id: str,
     return rows, {"study": calibration_id, "sha256": hashes}
 
 
-def profile_class(protocol, study_id: str, condition: dict) -> str:
+def profile_class(protocol, study_id: str, condition: Condition) -> str:
     """The ramp-profile class of a selector study's condition (its calibration's map)."""
-    calibration_id = protocol.studies[study_id]["calibrated_by"]
-    classes = protocol.studies[calibration_id]["calibration"]["profile_classes"]
-    return classes[condition["terrain"]]
+    calibration_id = protocol.studies[study_id].calibrated_by
+    classes = protocol.studies[calibration_id].calibration.profile_classes
+    return classes[condition.terrain]
 
 
-def selector_params(protocol, study_id: str, condition: dict, selector: dict,
+def selector_params(protocol, study_id: str, condition: Condition, selector: dict,
                     rows_by_table: dict[str, list[dict]]) -> dict[str, Any]:
     """``selector`` (the arm's protocol params) completed with the condition's profile class
     and the rows of that class of each calibration table (fewer rows, same decisions:
     support box, radii and baseline are per class)."""
-    calibration_id = protocol.studies[study_id]["calibrated_by"]
+    calibration_id = protocol.studies[study_id].calibrated_by
     return completed(selector, profile_class(protocol, study_id, condition), rows_by_table,
-                     calibration_id, f"condition '{condition['id']}' of study '{study_id}'")
+                     calibration_id, f"condition '{condition.id}' of study '{study_id}'")
 
 
 def completed(selector: dict, cls: str, rows_by_table: dict[str, list[dict]],
@@ -91,19 +92,19 @@ def completed(selector: dict, cls: str, rows_by_table: dict[str, list[dict]],
     return {**selector, "profile_class": cls, **embedded}
 
 
-def gate_params(protocol, study_id: str, condition: dict,
+def gate_params(protocol, study_id: str, condition: Condition,
                 gate_rows: list[dict]) -> list[dict]:
     """``controller.params.gate_table`` of a speed-gated arm at ``condition``: the gate.parquet
     rows of the condition's profile class at exactly its designed ramp angle
     (``gatetable.gate_rows``); refused if the table has none there."""
-    calibration_id = protocol.studies[study_id]["calibrated_by"]
+    calibration_id = protocol.studies[study_id].calibrated_by
     cls = profile_class(protocol, study_id, condition)
-    angle = calibration.point(protocol, {}, condition)["angle_deg"]
+    angle = design_point(protocol, condition)[0]
     rows = gatetable.gate_rows(gate_rows, cls, angle)
     if not rows:
         raise ProtocolError(table_path(calibration_id, gatetable.TABLE), "angle_deg",
                             "no gate-table rows at the condition's class and ramp angle",
-                            f"'{cls}' at {angle:g} deg (condition '{condition['id']}' of "
+                            f"'{cls}' at {angle:g} deg (condition '{condition.id}' of "
                             f"study '{study_id}'): the calibration runs produced no usable "
                             "DART run there")
     return rows

@@ -6,6 +6,7 @@ import pytest
 
 from pipeline import boundary, protocol
 from pipeline.protocol.errors import ProtocolError
+from pipeline.protocol.points import scan_points
 
 from .conftest import REPO, TEST_PROTOCOL, edit_yaml
 
@@ -86,7 +87,7 @@ def test_grid_point_needs_a_ramp_angle(protocol_dir):
 def test_design_points_are_designed_angle_and_entry_speed():
     proto = protocol.load("ci", TEST_PROTOCOL)
     assert proto.boundary_studies == [STUDY, "ci_ladder"]
-    assert boundary.design_points(proto, STUDY) == {
+    assert scan_points(proto, STUDY) == {
         "a20_r1_v7_5": (20.0, 7.5), "a20_r1_v8_5": (20.0, 8.5),
         "a25_r1_v7_5": (25.0, 7.5), "a25_r1_v8_5": (25.0, 8.5)}
     assert protocol.load("default", REPO / "protocol").boundary_studies == \

@@ -9,6 +9,7 @@ import yaml
 import provenance
 from pipeline import calibration, layout, protocol
 from pipeline.protocol.errors import ProtocolError
+from pipeline.protocol.points import calibration_points
 from pipeline.sessions import embedding, expand, seeds
 from sim.control.selector import VARIANTS
 
@@ -135,7 +136,7 @@ def test_schema_variants_are_the_selector_variants():
 
 def test_points_are_class_designed_angle_and_commanded_speed():
     default = protocol.load("default", REPO / "protocol")
-    points = calibration.points(default, "calibration_tabletop")
+    points = calibration_points(default, "calibration_tabletop")
     assert points["a35_v13"] == {"profile_class": "tabletop", "angle_deg": 35.0,
                                  "speed_mps": 13.0}
     assert {p["angle_deg"] for p in points.values()} == {30.0, 35.0, 40.0}
@@ -146,7 +147,7 @@ def test_calibration_sessions_are_disjoint_from_evaluation_sessions(profile):
     proto = protocol.load(profile, repository_protocol(profile))
     def session_seeds(study_ids):
         return {seeds.session_seed(seeds.session_entropy(
-                    proto.studies[s]["seed"], proto.sha256, s, c, n))
+                    proto.studies[s].seed, proto.sha256, s, c, n))
                 for s in study_ids for c, n in layout.sessions_of(proto.studies[s])}
     calibrating = session_seeds(proto.calibration_studies)
     others = session_seeds([s for s in proto.studies if s not in proto.calibration_studies])
@@ -216,7 +217,7 @@ def test_selector_spec_embeds_the_rows_of_its_class_and_sim_accepts_it(ci):
 
     spec = expand.session_spec(ci, SEL, "a20_r1_v8", 1, {"protocol_sha256": "x"}, _tables(ci))
     selector_runs = [r for r in spec["runs"] if r["controller"]["action"] == "selector"]
-    assert len(selector_runs) == ci.studies[SEL]["pairs_per_session"]
+    assert len(selector_runs) == ci.studies[SEL].pairs_per_session
     params = selector_runs[0]["controller"]["params"]["selector"]
     assert params["profile_class"] == "ci_tabletop_r1"
     assert {r["profile_class"] for t in calibration.TABLES for r in params[t]} == \

@@ -20,7 +20,7 @@ def test_full_profile_loads_validates_and_passes_the_design_check():
     # every study of the default profile is in full; seeds are distinct across the profile
     default = protocol.load("default", REPO / "protocol")
     assert set(default.studies) <= set(proto.studies)
-    seeds = [s["seed"] for s in proto.studies.values()]
+    seeds = [s.seed for s in proto.studies.values()]
     assert len(seeds) == len(set(seeds))
 
 
@@ -29,12 +29,12 @@ def test_full_profile_runs_the_paper_n():
     the Holm bound of the 40/13 boundary row is the paper's 3 x 2/2^8 = 0.0234."""
     proto = protocol.load("full", REPO / "protocol")
     for family in CONFIRMATORY_8X3:
-        study = proto.studies[proto.families[family]["study"]]
-        assert (study["sessions"], study["pairs_per_session"]) == (8, 3)
+        study = proto.studies[proto.families[family].study]
+        assert (study.sessions, study.pairs_per_session) == (8, 3)
     for study_id in ("speed_ladder_35", "cross_geometry_13", "kicker_r35_ladder",
                      "kicker_r22_ladder", "kicker_2x2", "stroke_r10_20_13", "ends_35_13"):
         study = proto.studies[study_id]
-        assert study["sessions"] * study["pairs_per_session"] == 30
+        assert study.sessions * study.pairs_per_session == 30
     rows = {r["contrast"]: r for r in design.design_rows(proto)}
     # the paper's Holm families (3 and 2 rows) plus the located stage-2 row each
     assert rows["bd_ok_dart_s_vs_dart_a40_v13"]["holm_bound"] == 4 * 2 / 2**8
@@ -43,7 +43,7 @@ def test_full_profile_runs_the_paper_n():
 
 def test_every_paper_contrast_is_defined_in_the_full_profile():
     proto = protocol.load("full", REPO / "protocol")
-    defined = {c["id"] for f in proto.families.values() for c in f["contrasts"]}
+    defined = {c.id for f in proto.families.values() for c in f.contrasts}
     for claim in claims.paper_claims(proto):
         assert set(claim["contrasts"]) <= defined, claim["id"]
 

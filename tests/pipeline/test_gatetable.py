@@ -130,8 +130,8 @@ def test_gated_arms_embed_the_gate_rows_and_sim_accepts_them(ci):
 
 
 def test_gated_arm_without_rows_at_its_angle_is_refused(ci):
-    arm = next(a for a in ci.studies[GATE]["arms"] if a["id"] == "dart_gated")
-    condition = ci.studies[GATE]["conditions"][0]
+    arm = ci.studies[GATE].arm("dart_gated")
+    condition = ci.studies[GATE].conditions[0]
     with pytest.raises(ValueError, match="speed-gated: the calibration tables are required"):
         expand.controller_of(ci, GATE, arm, condition, None)
     other = [{**r, "angle_deg": 25.0} for r in _ci_gate_rows()]

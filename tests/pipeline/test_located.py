@@ -10,6 +10,7 @@ import pytest
 from pipeline import layout, protocol, tables
 from pipeline.protocol import located
 from pipeline.protocol.errors import ProtocolError
+from pipeline.protocol.model import Condition
 from pipeline.sessions import expand
 
 from .conftest import edit_yaml
@@ -44,7 +45,7 @@ def _load(protocol_dir):
 
 
 def _conditions(proto):
-    return {c["id"]: c for c in proto.studies[STUDY]["conditions"]}
+    return {c.id: c for c in proto.studies[STUDY].conditions}
 
 
 def test_without_a_lock_the_located_conditions_are_pending(protocol_dir):
@@ -65,18 +66,15 @@ def test_a_locked_choice_gives_the_stage1_terrain_and_speed(protocol_dir):
     proto = _load(protocol_dir)
     conditions = _conditions(proto)
     assert list(conditions) == ["a20_r1_v8", "located_gap"]
-    source = next(c for c in proto.studies["ci_boundary"]["conditions"]
-                  if c["id"] == "a25_r1_v8_5")
-    assert conditions["located_gap"] == {
-        "id": "located_gap", "terrain": source["terrain"],
-        "terrain_overrides": source["terrain_overrides"],
-        "entry_speed_mps": source["entry_speed_mps"], "located_from": "ci_boundary",
-        "stage1_condition": "a25_r1_v8_5"}
+    source = proto.studies["ci_boundary"].condition("a25_r1_v8_5")
+    assert conditions["located_gap"] == Condition(
+        "located_gap", source.terrain, source.entry_speed_mps, source.terrain_overrides,
+        located_from="ci_boundary", stage1_condition="a25_r1_v8_5")
     spec = expand.session_spec(proto, STUDY, "located_gap", 2, {})
     assert {r["entry_speed_mps"] for r in spec["runs"]} == {8.5}
     assert {r["terrain"]["angle_deg"] for r in spec["runs"]} == {25.0}
-    assert proto.declared_studies[STUDY]["conditions"][1] == {
-        "id": "located_gap", "located_from": "ci_boundary"}
+    assert proto.declared_studies[STUDY].conditions[1] == Condition(
+        "located_gap", located_from="ci_boundary")
     assert tables.located_provenance(proto, STUDY)["located"]["located_gap"][
         "stage1_condition"] == "a25_r1_v8_5"
 

@@ -203,7 +203,7 @@ def test_full_grid_gives_the_paper_s_3465_queries():
     proto = protocol.load("full", REPO / "protocol")
     grid = perturbation.ErrorGrid.from_protocol(
         perturbation.audit_block(proto, "calibration_full"))
-    conditions = len(proto.studies["calibration_full"]["conditions"])
+    conditions = len(proto.studies["calibration_full"].conditions)
     assert (conditions, len(grid.pairs()), conditions * len(grid.pairs())) == (21, 165, 3465)
 
 

@@ -4,6 +4,7 @@ import pytest
 
 from pipeline import protocol, replays
 from pipeline.protocol.errors import ProtocolError
+from pipeline.protocol.model import Replay
 
 from .conftest import edit_yaml, repository_protocol
 
@@ -22,10 +23,10 @@ def _with_replay(protocol_dir, **change):
     ("default", {"dart_s_35_13": "a35_v13", "boundary_40_13": "a40_v13"}),
 ])
 def test_repository_profiles_replay_dart_and_dart_s(profile, studies):
-    """The default profile also draws the paper's boundary condition (issue 6 §4)."""
+    """The default profile also draws the paper's boundary condition (40 deg / 13 m/s)."""
     entries = replays.entries(protocol.load(profile, repository_protocol(profile)))
-    assert entries == [{"study": study, "condition": condition, "arms": ["dart", "dart_s"],
-                        "session": 1, "pair": 1} for study, condition in studies.items()]
+    assert entries == [Replay(study, condition, ("dart", "dart_s"), 1, 1)
+                       for study, condition in studies.items()]
     assert [replays.path_of(e) for e in entries] == [
         f"results/replays/{study}/{condition}_s1_p1.png"
         for study, condition in studies.items()]

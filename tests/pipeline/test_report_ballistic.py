@@ -7,6 +7,7 @@ from types import SimpleNamespace
 import pandas as pd
 import pytest
 
+from pipeline.protocol.model import Arm, Condition, Controller, Study, freeze
 from pipeline.report.inputs import StudyData
 from pipeline.report.render.document import Heading, Table
 from pipeline.report.sections import ballistic
@@ -78,17 +79,18 @@ def test_single_session_left_gives_nan_not_an_error():
 
 
 def _protocol():
-    controllers = {"neutral": {"action": "neutral", "airborne": "none"},
-                   "static_nose_up": {"action": "static", "airborne": "none"},
-                   "torque_bias": {"action": "torque_bias", "airborne": "none"}}
+    controllers = {name: Controller(name, "", action, "none", False, freeze({}))
+                   for name, action in (("neutral", "neutral"), ("static_nose_up", "static"),
+                                        ("torque_bias", "torque_bias"))}
     terrain = {"profiles": {"flat": {"profile": "flat", "angle_deg": None},
                             "tabletop_35": {"profile": "tabletop", "angle_deg": 35.0}}}
     return SimpleNamespace(controllers=controllers, terrain=terrain)
 
 
 def _study(study_id, arms, terrain="tabletop_35", speed=13.0):
-    spec = {"arms": [{"id": a, "controller": c} for a, c in arms.items()],
-            "conditions": [{"id": "a35_v13", "terrain": terrain, "entry_speed_mps": speed}]}
+    spec = Study(study_id, "", 1, "none", 2, 1, 10.0, 0.001,
+                 (Condition("a35_v13", terrain, speed),),
+                 tuple(Arm(a, c, freeze({})) for a, c in arms.items()))
     return StudyData(study_id, spec, _runs(), pd.DataFrame())
 
 

@@ -1,6 +1,7 @@
 """Pure pieces of the report stage against hand-computed values (pipeline/report/)."""
 
 import math
+from dataclasses import replace
 
 import pandas as pd
 import pytest
@@ -8,6 +9,7 @@ import pytest
 from analysis.contrasts import contrast_table, cross_study_table
 from pipeline import protocol
 from pipeline.protocol.errors import ProtocolError
+from pipeline.protocol.model import freeze
 from pipeline.report.render import figure_data, latex, markdown
 from pipeline.report.sections import claims, contrasts, static
 
@@ -318,10 +320,12 @@ def test_ablation_summary_medians_and_differences_to_all_on():
 def test_ablation_options_off_reads_the_vehicle_overrides():
     from pipeline.report.sections import ablation
 
-    assert ablation.options_off({}) == "none"
-    spec = {"vehicle_overrides": {"physics": {"tyre": {"enabled": False},
-                                              "aero": {"enabled": True}}}}
-    assert ablation.options_off(spec) == "tyre"
     proto = protocol.load("default", REPO / "protocol")
+    study = proto.studies["ablation_all_on"]
+    assert ablation.options_off(replace(study, vehicle_overrides=None)) == "none"
+    spec = replace(study, vehicle_overrides=freeze(
+        {"physics": {"tyre": {"enabled": False}, "aero": {"enabled": True}}}))
+    assert ablation.options_off(spec) == "tyre"
+    assert ablation.options_off(proto.studies["ablation_no_tyre"]) == "tyre"
     assert ablation.ablation_studies(proto)[0] == "ablation_all_on"
     assert len(ablation.ablation_studies(proto)) == 5

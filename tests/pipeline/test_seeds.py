@@ -26,10 +26,10 @@ def _spec(proto, study=STUDY, condition=CONDITION, session=1):
 
 def test_entropy_encoding_is_as_documented(default):
     study = default.studies[STUDY]
-    entropy = seeds.session_entropy(study["seed"], default.sha256, STUDY, CONDITION, 4)
+    entropy = seeds.session_entropy(study.seed, default.sha256, STUDY, CONDITION, 4)
     digest = [int.from_bytes(hashlib.sha256(s.encode()).digest(), "big")
               for s in (STUDY, CONDITION)]
-    assert entropy == [study["seed"], int(default.sha256, 16), *digest, 4]
+    assert entropy == [study.seed, int(default.sha256, 16), *digest, 4]
     expected = np.random.SeedSequence(entropy).generate_state(1, dtype=np.uint64)[0] >> 1
     assert _spec(default, session=4)["session"]["seed"] == int(expected)
 
@@ -48,8 +48,8 @@ def test_session_condition_study_change_seeds_and_nuisance(default):
 
 def test_condition_enters_the_seed(default):
     study = default.studies[STUDY]
-    a = seeds.session_entropy(study["seed"], default.sha256, STUDY, "a35_v13", 1)
-    b = seeds.session_entropy(study["seed"], default.sha256, STUDY, "a35_v14", 1)
+    a = seeds.session_entropy(study.seed, default.sha256, STUDY, "a35_v13", 1)
+    b = seeds.session_entropy(study.seed, default.sha256, STUDY, "a35_v14", 1)
     assert seeds.session_seed(a) != seeds.session_seed(b)
 
 
@@ -66,10 +66,10 @@ def test_pairs_share_pair_level_nuisance_across_arms(default):
     by_pair = {}
     for run in runs:
         by_pair.setdefault(run["meta"]["pair"], []).append(run)
-    assert sorted(by_pair) == list(range(1, study["pairs_per_session"] + 1))
+    assert sorted(by_pair) == list(range(1, study.pairs_per_session + 1))
     offsets = set()
     for pair_runs in by_pair.values():
-        assert sorted(r["meta"]["arm"] for r in pair_runs) == sorted(a["id"] for a in study["arms"])
+        assert sorted(r["meta"]["arm"] for r in pair_runs) == sorted(study.arm_ids)
         assert len({tuple(sorted(r["nuisance"].items())) for r in pair_runs}) == 1
         offsets.add(pair_runs[0]["nuisance"]["entry_speed_offset_mps"])
     assert len(offsets) == len(by_pair)

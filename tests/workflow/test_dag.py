@@ -1,7 +1,7 @@
 """The job graph of every protocol profile, from a dry run through ``snakemake.api``
 (tests/workflow/dag_jobs.py, in a subprocess); no job runs, a few seconds per graph.
 
-Two states per profile (docs/pipeline.md 6b):
+Two states per profile (docs/protocol.md, located conditions):
 
 - the checkout as it is: on a fresh checkout every located stage-2 condition's pick is
   pending, and the ``all`` target asks for stage 1 only -- the sessions, run table and
@@ -31,11 +31,9 @@ from pipeline.protocol import located
 
 from .conftest import REPO, make_workdir
 
-PROTOCOL_DIRS = {"default": "protocol", "full": "protocol", "ci": "protocol"}
+PROTOCOL_DIRS = {"default": "protocol", "full": "protocol", "ci": "tests/protocol"}
 """Profile -> its protocol directory, relative to the working directory."""
-PROTOCOL_DIR_KEY: str | None = None
-"""The ``--config`` key selecting the protocol directory (None: there is none yet)."""
-STAGE2_LOCK = "protocol/stage2.lock"
+STAGE2_LOCK = layout.STAGE2_LOCK
 """The stage-2 lock, relative to the working directory."""
 
 HELPER = Path(__file__).with_name("dag_jobs.py")
@@ -53,9 +51,7 @@ PROFILES = sorted(FULL_DAG_RULES)
 
 def dag_jobs(workdir: Path, profile: str) -> list[dict]:
     """The dry run's jobs (rule, wildcards) of ``profile`` in ``workdir``."""
-    config = [f"protocol_profile={profile}"]
-    if PROTOCOL_DIR_KEY is not None:
-        config.append(f"{PROTOCOL_DIR_KEY}={PROTOCOL_DIRS[profile]}")
+    config = [f"protocol_profile={profile}", f"protocol_dir={PROTOCOL_DIRS[profile]}"]
     env = {**os.environ, "PYTHONDONTWRITEBYTECODE": "1"}
     done = subprocess.run([sys.executable, str(HELPER), str(workdir), *config], cwd=workdir,
                           capture_output=True, text=True, timeout=120, env=env)
@@ -64,7 +60,8 @@ def dag_jobs(workdir: Path, profile: str) -> list[dict]:
 
 
 def load(workdir: Path, profile: str):
-    return protocol_loader.load(profile, root=workdir / PROTOCOL_DIRS[profile])
+    return protocol_loader.load(profile, root=workdir / PROTOCOL_DIRS[profile],
+                                stage2_lock=workdir / STAGE2_LOCK)
 
 
 def pending(proto) -> list[str]:
@@ -114,12 +111,11 @@ def write_lock(workdir: Path) -> None:
     for profile in PROFILES:
         proto = load(workdir, profile)
         for source in pending(proto):
-            chosen = proto.declared_studies[source]["conditions"][0]["id"]
+            chosen = proto.declared_studies[source].conditions[0].id
             lock["selections"][located.lock_key(profile, source)] = {
                 "protocol_sha256": proto.sha256, "stage1_sha256": "0" * 64,
                 "rule": {}, "chosen": {"condition": chosen},
-                "reason": "written by tests/workflow/test_dag.py", "code_version": {},
-                "locked_at_utc": "2000-01-01T00:00:00+00:00"}
+                "reason": "written by tests/workflow/test_dag.py", "code_version": {}}
     path.parent.mkdir(parents=True, exist_ok=True)
     path.write_text(json.dumps(lock, indent=2, sort_keys=True) + "\n")
 

@@ -245,7 +245,7 @@ def test_snakemake_report_has_replays_figures_and_tables_with_captions(ci_run, t
 def test_replay_is_drawn_verified_and_in_the_report(ci_run):
     proto = ci_protocol(ci_run)
     entries = replays.entries(proto)
-    assert [(e["study"], e["arms"]) for e in entries] == [("ci_selector", ["dart", "dart_s"])]
+    assert [(e.study, e.arms) for e in entries] == [("ci_selector", ("dart", "dart_s"))]
     path = ci_run / replays.path_of(entries[0])
     assert path.read_bytes()[:4] == b"\x89PNG"
     log = (ci_run / layout.LOGS / "replay" / "ci_selector" / "a20_r1_v8_s1_p1.log").read_text()

@@ -18,6 +18,7 @@ from pipeline import replays as replays_mod
 from pipeline.boundary import stage2
 from pipeline.calibration import gatetable
 from pipeline.protocol import located
+from pipeline.protocol.points import scan_points
 from provenance import read_provenance, write_table
 from provenance.digest import result_fingerprints
 from sim.control.latch import selector_columns
@@ -105,8 +106,8 @@ def test_outputs_exist_and_carry_the_frozen_hash(ci_run):
         assert {"code_version", "packages", "protocol_profile"} <= set(prov), path
     for study_id, study in studies.items():
         runs = pq.read_table(ci_run / layout.STUDY_RUNS.format(study=study_id)).to_pandas()
-        assert len(runs) == (len(study["conditions"]) * study["sessions"]
-                             * study["pairs_per_session"] * len(study["arms"]))
+        assert len(runs) == (len(study.conditions) * study.sessions
+                             * study.pairs_per_session * len(study.arms))
         assert {"liftoff", "post_touchdown_ok", "timebase_ok", "gate_timebase_ok", "order",
                 "nuisance_friction_scale"} <= set(runs.columns)
     jump = pq.read_table(ci_run / layout.STUDY_RUNS.format(study="ci_jump")).to_pandas()
@@ -149,7 +150,7 @@ def test_boundary_scan_has_one_row_per_grid_point_and_is_locked(ci_run):
     proto = _protocol(ci_run)
     path = ci_run / layout.STUDY_BOUNDARY.format(study="ci_boundary")
     table = pq.read_table(path).to_pandas()
-    points = boundary.design_points(proto, "ci_boundary")
+    points = scan_points(proto, "ci_boundary")
     assert sorted(table["condition"]) == sorted(points)
     assert {(r.angle_deg, r.speed_mps) for r in table.itertuples()} == set(points.values())
     assert list(table.columns) == [*boundary.SUMMARY_COLUMNS, "chosen"]
@@ -231,7 +232,7 @@ def test_stage2_runs_exactly_the_located_conditions_the_lock_resolved(ci_run):
     prov = read_provenance(ci_run / layout.STUDY_RUNS.format(study="ci_stage2"))
     assert prov["located"] == {c: s.as_record() for c, s in states.items()}
     effects = pq.read_table(ci_run / layout.STUDY_EFFECTS.format(study="ci_stage2")).to_pandas()
-    assert list(effects["id"]) == [c["id"] for c in proto.families["ci_stage2"]["contrasts"]]
+    assert list(effects["id"]) == [c.id for c in proto.families["ci_stage2"].contrasts]
     for row in effects.itertuples():
         state = states.get(row.condition)
         not_run = state is not None and state.status == located.NO_POINT
@@ -308,7 +309,7 @@ def test_decisions_have_one_row_per_selector_request(ci_run):
         ci_run / layout.STUDY_DECISIONS.format(study="ci_selector")).to_pandas()
     requested = runs.loc[runs["controller_action"] == "selector", "run_id"]
     assert len(requested) == 2 and list(decisions["run_id"]) == list(requested)
-    candidates = tuple(_protocol(ci_run).controllers["dart_s"]["params"]["selector"].get(
+    candidates = tuple(_protocol(ci_run).controllers["dart_s"].params["selector"].get(
         "candidates", ["static", "timed"]))
     assert list(decisions.columns) == ["run_id", *selector_columns(candidates),
                                        *audit_columns("realized")]

@@ -60,7 +60,7 @@ def study_inputs(template):
 
 def family_runs(wildcards):
     """Input function: the run tables of a cross-study family's studies."""
-    return expand(layout.STUDY_RUNS, study=PROTOCOL.families[wildcards.family]["studies"])
+    return expand(layout.STUDY_RUNS, study=PROTOCOL.families[wildcards.family].studies)
 
 
 def pending_sources():
@@ -92,8 +92,8 @@ def located_inputs(wildcards):
 def session_runtime_min(wildcards):
     """Slurm runtime bound of a session: 0.2 s wall per simulated second, plus 2 min."""
     study = PROTOCOL.studies[wildcards.study]
-    runs = study["pairs_per_session"] * len(study["arms"])
-    return 2 + math.ceil(runs * study["timeout_s"] * 0.2 / 60)
+    runs = study.pairs_per_session * len(study.arms)
+    return 2 + math.ceil(runs * study.timeout_s * 0.2 / 60)
 
 
 def one_of(ids):
@@ -105,7 +105,7 @@ def calibration_inputs(wildcards):
     """Input function: the calibration tables a calibrated study's session specs embed
     (calmap, outcome, baseline for selector arms, gate for speed-gated arms; none for a
     study without either)."""
-    calibration_id = PROTOCOL.studies[wildcards.study].get("calibrated_by")
+    calibration_id = PROTOCOL.studies[wildcards.study].calibrated_by
     if calibration_id is None:
         return []
     return expand(layout.CALIBRATION_TABLE, study=calibration_id,
@@ -176,4 +176,4 @@ def replay_labels(wildcards):
     entry = replays.find(PROTOCOL, wildcards.study, wildcards.condition,
                          int(wildcards.session), int(wildcards.pair))
     return {"condition": wildcards.condition, "session": int(wildcards.session),
-            "pair": int(wildcards.pair), "arms": ", ".join(entry["arms"])}
+            "pair": int(wildcards.pair), "arms": ", ".join(entry.arms)}

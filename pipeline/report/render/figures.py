@@ -126,8 +126,7 @@ def prepare_strokes(data: FigureInputs):
     """The first lifted-off pair of the first jump study with a ground preset arm."""
     params = EndpointParams.from_mapping(tables.endpoint_params(data.protocol))
     for study in data.studies.values():
-        actions = {data.protocol.controllers[a["controller"]]["action"]
-                   for a in study.spec["arms"]}
+        actions = {data.protocol.controllers[a.controller].action for a in study.spec.arms}
         if inputs.is_static_study(data.protocol, study.spec) or actions == {"neutral"}:
             continue
         pair = figure_data.first_lifted_pair(study.runs)

@@ -16,6 +16,7 @@ import math
 
 import pandas as pd
 
+from pipeline.protocol.model import Study
 from pipeline.report.render.document import Heading, Text
 
 PREFIX = "ablation_"
@@ -49,9 +50,9 @@ def ablation_studies(protocol) -> list[str]:
     return [REFERENCE] + [s for s in ids if s != REFERENCE]
 
 
-def options_off(spec: dict) -> str:
+def options_off(spec: Study) -> str:
     """The physics options a study's ``vehicle_overrides`` switch off ("none" if none)."""
-    physics = spec.get("vehicle_overrides", {}).get("physics", {})
+    physics = (spec.vehicle_overrides or {}).get("physics", {})
     off = sorted(k for k, v in physics.items() if isinstance(v, dict) and
                  v.get("enabled") is False)
     return ", ".join(off) if off else "none"
@@ -96,10 +97,9 @@ def section(protocol, studies, table) -> list:
     ids = [s for s in ablation_studies(protocol) if s in studies]
     if not ids:
         return []
-    arms = {a["id"]: protocol.controllers[a["controller"]]
-            for a in protocol.studies[ids[0]]["arms"]}
-    natural = [a for a, c in arms.items() if c["action"] == "neutral" and c["airborne"] == "none"]
-    preset = [a for a, c in arms.items() if c["action"] == "static" and c["airborne"] == "none"]
+    arms = {a.id: protocol.controllers[a.controller] for a in protocol.studies[ids[0]].arms}
+    natural = [a for a, c in arms.items() if c.action == "neutral" and c.airborne == "none"]
+    preset = [a for a, c in arms.items() if c.action == "static" and c.airborne == "none"]
     if not natural:
         return [Heading(2, "Physics-option ablation"),
                 Text("Skipped: the ablation studies have no natural (neutral) arm.")]

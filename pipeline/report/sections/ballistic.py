@@ -120,10 +120,9 @@ def condition_points(protocol, spec: dict) -> dict[str, tuple[str, float | None,
     """Condition id -> (terrain name, resolved ramp ``angle_deg``, ``entry_speed_mps``),
     the terrain resolved with the condition's overrides as ``boundary.design_points``."""
     out = {}
-    for c in spec["conditions"]:
-        terrain = platform.resolve_terrain(protocol.terrain, c["terrain"],
-                                           c.get("terrain_overrides"))
-        out[c["id"]] = (c["terrain"], terrain["angle_deg"], float(c["entry_speed_mps"]))
+    for c in spec.conditions:
+        terrain = platform.resolve_terrain(protocol.terrain, c.terrain, c.terrain_overrides)
+        out[c.id] = (c.terrain, terrain["angle_deg"], float(c.entry_speed_mps))
     return out
 
 
@@ -132,9 +131,9 @@ def ballistic_arms(protocol, spec: dict) -> tuple[str, list[str]] | None:
     is a flat-ground settle study (no flight)."""
     if is_static_study(protocol, spec):
         return None
-    arms = {a["id"]: protocol.controllers[a["controller"]] for a in spec["arms"]}
-    natural = [a for a, c in arms.items() if c["action"] == "neutral" and c["airborne"] == "none"]
-    preset = [a for a, c in arms.items() if c["action"] == "static" and c["airborne"] == "none"]
+    arms = {a.id: protocol.controllers[a.controller] for a in spec.arms}
+    natural = [a for a, c in arms.items() if c.action == "neutral" and c.airborne == "none"]
+    preset = [a for a, c in arms.items() if c.action == "static" and c.airborne == "none"]
     return (natural[0], preset) if natural and preset else None
 
 

@@ -53,7 +53,7 @@ NOT_RUN_NOTE = "not run: "
 
 def paper_claims(protocol) -> list[dict]:
     """The claims of ``protocol/paper.yaml`` (a shared, frozen protocol file)."""
-    return protocol.documents[PAPER_FILE]["claims"]
+    return protocol.paper["claims"]
 
 
 def check_references(protocol) -> None:

@@ -24,7 +24,7 @@ def replay_blocks(protocol, figures_dir: Path, figures_rel: str) -> list[Block]:
             blocks.append(Text(f"Missing `{source}`: run the `replay` rule "
                                f"(`python -m pipeline replay`)."))
             continue
-        name = f"replay_{entry['study']}_{source.name}"
+        name = f"replay_{entry.study}_{source.name}"
         shutil.copyfile(source, figures_dir / name)
         blocks.append(Figure(f"{figures_rel}/{name}",
                              f"{replays.caption(entry)} (from `{source}`)"))
