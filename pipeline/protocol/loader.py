@@ -16,7 +16,7 @@ import yaml
 
 from pipeline.protocol import located as located_mod
 from pipeline.protocol import rules as semantics
-from pipeline.protocol import strict_yaml
+from pipeline.protocol import sanity, strict_yaml
 from pipeline.protocol.canonical import sha256_of
 from pipeline.protocol.errors import ProtocolError
 
@@ -112,12 +112,18 @@ def parse_file(root: Path, rel: str) -> Any:
     if not path.is_file():
         raise ProtocolError(str(path), "", "file missing")
     try:
-        document = strict_yaml.load(path.read_text(encoding="utf-8"))
+        document = strict_yaml.load(strict_yaml.read_text(path))
     except strict_yaml.DuplicateKeyError as exc:
         raise ProtocolError(str(path), str(exc.key), "duplicate key",
                             f"line {exc.line}: a key appears once per mapping") from exc
+    except strict_yaml.AnchorError as exc:
+        raise ProtocolError(str(path), format_path(exc.path), "no anchors or aliases",
+                            f"{exc}: protocol files write every value out") from exc
+    except strict_yaml.EncodingError as exc:
+        raise ProtocolError(str(path), "", "not UTF-8", str(exc)) from exc
     except yaml.YAMLError as exc:
         raise ProtocolError(str(path), "", "not valid YAML", str(exc)) from exc
+    sanity.check_document(document, str(path))
     validate(document, load_schema(schema_name(rel)), str(path))
     return document
 
