@@ -11,7 +11,13 @@ session labels every term's study has: J = the smallest S of its terms' studies.
 first (most lenient) step multiplies the smallest raw p of a family of m contrasts by m,
 so a confirmatory contrast can only pass if m * p_min < alpha (``analysis.contrasts``: a
 claim needs p_holm < alpha).
+
+The arithmetic is exact (``fractions.Fraction``): 2^-S is no float for large S
+(``2.0**S`` overflows at S = 1024), and the comparison with alpha is then exact for any S;
+the rows report p_min and the Holm bound as floats (exact for every S the schema admits).
 """
+
+from fractions import Fraction
 
 from pipeline.protocol.errors import ProtocolError
 
@@ -20,10 +26,11 @@ SIGN_FLIP, TUPLE_WILCOXON = "sign-flip", "wilcoxon-session-tuples"
 from there, so that the design check does not load the statistics stack)."""
 
 
-def min_attainable_p(sessions: int, alternative: str) -> float:
+def min_attainable_p(sessions: int, alternative: str) -> Fraction:
     """Smallest p of the exact sign-flip test at S = ``sessions``, and of the exact
-    Wilcoxon signed-rank test over J = ``sessions`` session tuples."""
-    return (2.0 if alternative == "two-sided" else 1.0) / 2.0**sessions
+    Wilcoxon signed-rank test over J = ``sessions`` session tuples, as an exact
+    fraction."""
+    return Fraction(2 if alternative == "two-sided" else 1, 2**sessions)
 
 
 def contrast_test(contrast: dict) -> str:
@@ -52,8 +59,9 @@ def design_rows(protocol) -> list[dict]:
             rows.append({"family": family_id, "index": index, "contrast": contrast["id"],
                          "status": contrast["status"], "test": contrast_test(contrast),
                          "sessions": sessions, "family_size": size,
-                         "alternative": contrast["alternative"], "p_min": p_min,
-                         "holm_bound": size * p_min, "reachable": size * p_min < alpha})
+                         "alternative": contrast["alternative"], "p_min": float(p_min),
+                         "holm_bound": float(size * p_min),
+                         "reachable": size * p_min < Fraction(alpha)})
     return rows
 
 
