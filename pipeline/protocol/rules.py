@@ -5,7 +5,7 @@ import math
 from collections import Counter
 
 from pipeline import boundary, calibration
-from pipeline.protocol import located, platform
+from pipeline.protocol import controller_params, located, platform
 from pipeline.protocol.errors import ProtocolError
 
 MIN_SESSIONS = 2
@@ -123,6 +123,9 @@ def check_study(protocol, study_id: str) -> None:
                                 "the gate table is embedded by the pipeline",
                                 "use a speed-gated controller and calibrated_by; the table "
                                 "comes from the calibration's gate.parquet")
+        if "params" in arm:
+            controller_params.check_merged(protocol, arm["controller"], arm["params"], file,
+                                           f"arms[{index}].params")
 
 
 def check_overrides(protocol, study_id: str) -> None:
@@ -337,10 +340,12 @@ def check_gated_conditions(protocol, study_id: str, arm_id: str) -> None:
 def _check_merged_selector(protocol, controller: str, params: dict, file: str,
                            where: str) -> dict:
     """``params`` deep-merged over selector ``controller``'s params must still satisfy the
-    controllers schema's ``$defs.selector``; errors name ``<where>.selector.<key>``.
+    controllers schema's ``$defs.params`` (``controller_params.check_merged``) and
+    ``$defs.selector``; errors name ``<where>.selector.<key>``.
     Returns the merged ``selector`` mapping."""
     from pipeline import protocol as loader
 
+    controller_params.check_merged(protocol, controller, params, file, where)
     schema = loader.load_schema("controllers")
     selector_schema = {"$defs": schema["$defs"], "$ref": "#/$defs/selector"}
     merged = platform.deep_merge(protocol.controllers[controller].get("params", {}), params)

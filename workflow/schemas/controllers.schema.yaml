@@ -22,10 +22,7 @@ properties:
           description: ground action; `selector` is DART-S (docs/selector.md, selector in the run loop)
         airborne: {enum: [none, dart, dart_unguarded]}
         speed_gate: {type: boolean}
-        params:
-          type: object
-          properties:
-            selector: {$ref: "#/$defs/selector"}
+        params: {$ref: "#/$defs/params"}
       if: {properties: {action: {const: selector}}}
       then:
         required: [params]
@@ -36,6 +33,56 @@ properties:
           params: {required: [selector]}
 $defs:
   number_ge0: {type: number, minimum: 0}
+  pos: {type: number, exclusiveMinimum: 0}
+  command: {type: number, minimum: -1, maximum: 1}
+  corners:
+    type: array
+    description: one element command per corner (fl fr rl rr), each in [-1, 1]
+    items: {$ref: "#/$defs/command"}
+    minItems: 4
+    maxItems: 4
+  corners_or_null:
+    description: >
+      corners, or null (a type list rather than oneOf, so that an error names the bad
+      element, e.g. landing_u[3])
+    type: [array, "null"]
+    items: {$ref: "#/$defs/command"}
+    minItems: 4
+    maxItems: 4
+  params:
+    type: object
+    additionalProperties: false
+    description: >
+      controller.params of a run spec. sim.spec merges them over vehicle.yaml
+      controller_defaults and accepts exactly those keys, with these types and bounds (the
+      same as vehicle.schema.yaml controller_defaults), for every ground action and
+      airborne law (a key the action does not read has no effect), and `selector` for a
+      selector controller only (pipeline.protocol.rules). `gate_table` is named so that
+      the rules refuse it with their reason (the pipeline embeds it from the calibration).
+      An arm's or an audit's params, deep-merged over the controller's, must satisfy this
+      schema as well (pipeline.protocol.controller_params).
+    properties:
+      preset_u: {$ref: "#/$defs/corners", description: the static preset's element command}
+      preset_scale: {type: number, minimum: 0, maximum: 1, description: scales preset_u}
+      t_lead_s: {$ref: "#/$defs/number_ge0", description: timed preset lead before the lip (s)}
+      t_act_s:
+        description: latch lead time of the arm (s); null uses vehicle.yaml approach.t_act_s
+        type: [number, "null"]
+        exclusiveMinimum: 0
+      t_pulse_s: {$ref: "#/$defs/pos", description: timed preset release pulse (s)}
+      gamma_release: {type: number, minimum: 0, maximum: 1}
+      torque_split_front: {type: number, minimum: 0, maximum: 1, description: front drive share}
+      throttle_cut_m: {$ref: "#/$defs/number_ge0", description: pre-lip zero-throttle distance (m)}
+      airborne_u:
+        $ref: "#/$defs/corners_or_null"
+        description: element command after liftoff; null holds the ground one
+      landing_u:
+        $ref: "#/$defs/corners_or_null"
+        description: landing-end element command from the apex through P2; null none
+      dart_gain_nm_per_radps: {$ref: "#/$defs/pos", description: DART gain K per wheel}
+      dart_t_min_s: {$ref: "#/$defs/pos"}
+      gate_table: {description: refused by pipeline.protocol.rules (embedded by the pipeline)}
+      selector: {$ref: "#/$defs/selector"}
   radius:
     type: object
     additionalProperties: false
