@@ -5,7 +5,7 @@ import math
 from collections import Counter
 
 from pipeline import boundary, calibration
-from pipeline.protocol import controller_params, located, platform
+from pipeline.protocol import controller_params, located, platform, sanity
 from pipeline.protocol.errors import ProtocolError
 
 MIN_SESSIONS = 2
@@ -94,6 +94,7 @@ def check_study(protocol, study_id: str) -> None:
         raise ProtocolError(file, "pairs_per_session",
                             f"paired repetitions must be >= {MIN_PAIRS}",
                             f"got {study['pairs_per_session']}")
+    sanity.check_physics_step(study, protocol.vehicle["run"]["control_dt_s"], file)
     if study["noise"] not in protocol.noise_models:
         raise ProtocolError(file, "noise", "unknown noise model",
                             f"'{study['noise']}' is not in {protocol.path('noise.yaml')}")

@@ -15,6 +15,10 @@ document, with the field path (``arms[0].params.preset_u[2]``):
   pairs of ``!!omap`` / ``!!pairs``): the canonical form cannot serialise it.
 
 The walk is iterative (no recursion limit) and runs on the document as constructed.
+
+Physical sanity is mostly in the schemas (each bound's ``description`` gives its reason:
+physics step, timeout, entry speed, sessions, pairs, bootstrap replicates, mesh counts);
+:func:`check_physics_step` is the part a schema cannot state.
 """
 
 import math
@@ -68,3 +72,22 @@ def check_document(document: Any, file: str) -> None:
                                 f"got a {type(value).__name__} ({value!r:.60}): a protocol "
                                 "value is a mapping, list, string, number, boolean or null; "
                                 "quote a date")
+
+
+STEP_TOL_S = 1e-12
+"""How far sub-steps x physics step may miss the control step (sim.spec's tolerance)."""
+
+
+def check_physics_step(study: dict, control_dt_s: float, file: str) -> None:
+    """A study's ``physics_dt_s`` divides the control step (vehicle.yaml
+    ``run.control_dt_s``) into a whole number of sub-steps, as ``sim.spec`` requires of
+    every run spec: the physics advances in whole sub-steps between two control updates.
+    The schema bounds the step to [0.1 ms, 1 ms] (10 to 100 sub-steps of 10 ms); this
+    rule refuses a step in range that does not divide, such as 0.3 ms, at check time."""
+    dt = study["physics_dt_s"]
+    substeps = round(control_dt_s / dt)
+    if abs(substeps * dt - control_dt_s) > STEP_TOL_S:
+        raise ProtocolError(file, "physics_dt_s", "the physics step divides the control step",
+                            f"{dt!r} s gives {control_dt_s / dt:.6g} sub-steps per "
+                            f"{control_dt_s:g} s control step (vehicle.yaml "
+                            "run.control_dt_s); sim.spec needs a whole number")

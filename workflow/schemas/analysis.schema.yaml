@@ -10,7 +10,14 @@ properties:
     additionalProperties: false
     required: [n_resamples, seed]
     properties:
-      n_resamples: {type: integer, minimum: 100}
+      n_resamples:
+        type: integer
+        minimum: 100
+        maximum: 1000000
+        description: >
+          B, bootstrap replicates per contrast; at most 10^6 (500 times the protocol's
+          2000) because every contrast holds its B replicates in one float array (8 MB at
+          10^6; 10^12 would ask for 7.3 TiB) and draws B resamples in chunks
       seed: {type: integer, minimum: 0}
   timebase_rtol:
     type: number

@@ -13,6 +13,11 @@ $defs:
     type: array
     minItems: 1
     uniqueItems: true
+    maxItems: 101
+    description: >
+      at most 101 values: the audit queries every calibration point at every (angle, speed)
+      pair of its two grids, so 101 x 101 caps it near 10^4 queries per point (the largest
+      grid has 15 values)
     items: {type: number, minimum: -100, maximum: 100}
 properties:
   study:
@@ -26,10 +31,38 @@ properties:
     minimum: 0
     description: study seed, first word of every session's SeedSequence entropy
   noise: {$ref: "#/$defs/id", description: a model in protocol/noise.yaml}
-  sessions: {type: integer, description: S, independent sessions per condition}
-  pairs_per_session: {type: integer, description: R, paired repetitions per session}
-  timeout_s: {type: number, exclusiveMinimum: 0}
-  physics_dt_s: {type: number, exclusiveMinimum: 0, maximum: 0.001}
+  sessions:
+    type: integer
+    maximum: 40
+    description: >
+      S, independent sessions per condition; at most 40 because the exact sign-flip test
+      enumerates all 2^S sign vectors and handles S <= 40 (analysis._signflip.MAX_EXACT_S;
+      the design check's 2^-S is exact for any S); at least 2 is a rule
+      (pipeline.protocol.rules.MIN_SESSIONS, with its reason)
+  pairs_per_session:
+    type: integer
+    maximum: 64
+    description: >
+      R, paired repetitions per session; at most 64 (20 times the largest study's 3)
+      because one session job simulates R x arms runs and holds their session spec and run
+      table in memory; at least 1 is a rule (pipeline.protocol.rules.MIN_PAIRS)
+  timeout_s:
+    type: number
+    exclusiveMinimum: 0
+    maximum: 120
+    description: >
+      the longest a run may last (s); at most 120 (4 times the longest study's 30 s, below
+      sim.spec's 600) because a run's trace holds one row per 10 ms control step (12 000
+      at 120 s) and its physics steps grow with it
+  physics_dt_s:
+    type: number
+    minimum: 0.0001
+    maximum: 0.001
+    description: >
+      physics step (s); the project steps at 1 ms, and finer steps down to 0.1 ms are
+      allowed: sim.spec splits the 10 ms control step into at most 100 sub-steps, so
+      finer is refused there, and it must divide the control step into a whole number of
+      sub-steps (a rule, pipeline.protocol.sanity.check_physics_step)
   vehicle_overrides:
     type: object
     description: deep-merged over protocol/vehicle.yaml for every run of the study

@@ -17,7 +17,13 @@ $defs:
         properties:
           amplitude_m: {$ref: "#/$defs/pos"}
           wavelength_m: {$ref: "#/$defs/pos"}
-          count: {type: integer, minimum: 1}
+          count:
+            type: integer
+            minimum: 1
+            maximum: 1000
+            description: >
+              bumps; at most 1000 (the one washboard has 8) because sim.terrain builds
+              count x washboard_points_per_wavelength mesh points in memory
   flat:
     type: object
     additionalProperties: false
@@ -64,7 +70,13 @@ properties:
     properties:
       facet_deg: {type: number, minimum: 0.25, maximum: 0.5}
       width_m: {$ref: "#/$defs/pos"}
-      washboard_points_per_wavelength: {type: integer, minimum: 4}
+      washboard_points_per_wavelength:
+        type: integer
+        minimum: 4
+        maximum: 256
+        description: >
+          mesh points per washboard bump; at most 256 (16 today) because sim.terrain builds
+          count x this many mesh points (at most 256 000 with count <= 1000)
   profiles:
     type: object
     minProperties: 1
