@@ -23,16 +23,20 @@ def repository_protocol(profile: str) -> Path:
     return TEST_PROTOCOL if profile == "ci" else REPO / "protocol"
 
 
-@pytest.fixture
-def protocol_dir(tmp_path: Path) -> Path:
-    """One directory a test may edit freely: a copy of protocol/ (without its lock) with the
-    ci test protocol's profile, studies and claims added, so that every profile loads from
-    it."""
-    target = tmp_path / "protocol"
+def copy_protocol(parent: Path) -> Path:
+    """``parent/protocol``: a copy of protocol/ (without its lock) with the ci test
+    protocol's profile, studies and claims added, so that every profile loads from it."""
+    target = parent / "protocol"
     shutil.copytree(REPO / "protocol", target, ignore=shutil.ignore_patterns("prereg.lock"))
     for folder in ("profiles", "studies", "claims"):
         shutil.copytree(TEST_PROTOCOL / folder, target / folder, dirs_exist_ok=True)
     return target
+
+
+@pytest.fixture
+def protocol_dir(tmp_path: Path) -> Path:
+    """One directory a test may edit freely (:func:`copy_protocol`)."""
+    return copy_protocol(tmp_path)
 
 
 def edit_yaml(path: Path, change) -> None:

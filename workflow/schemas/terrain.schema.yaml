@@ -9,21 +9,22 @@ required: [mesh, profiles]
 $defs:
   pos: {type: number, exclusiveMinimum: 0}
   washboard:
-    oneOf:
-      - {type: "null"}
-      - type: object
-        additionalProperties: false
-        required: [amplitude_m, wavelength_m, count]
-        properties:
-          amplitude_m: {$ref: "#/$defs/pos"}
-          wavelength_m: {$ref: "#/$defs/pos"}
-          count:
-            type: integer
-            minimum: 1
-            maximum: 1000
-            description: >
-              bumps; at most 1000 (the one washboard has 8) because sim.terrain builds
-              count x washboard_points_per_wavelength mesh points in memory
+    description: >
+      null, or the bumps before the fillet (a type list rather than oneOf, so that an
+      error names the bad key)
+    type: [object, "null"]
+    additionalProperties: false
+    required: [amplitude_m, wavelength_m, count]
+    properties:
+      amplitude_m: {$ref: "#/$defs/pos"}
+      wavelength_m: {$ref: "#/$defs/pos"}
+      count:
+        type: integer
+        minimum: 1
+        maximum: 1000
+        description: >
+          bumps; at most 1000 (the one washboard has 8) because sim.terrain builds
+          count x washboard_points_per_wavelength mesh points in memory
   flat:
     type: object
     additionalProperties: false
