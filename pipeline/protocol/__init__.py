@@ -4,8 +4,13 @@ Modules (one concern each):
 
 - ``loader``: parse the profile's closure, validate it against the JSON Schemas, build the
   ``Protocol`` (its public names are re-exported here);
-- ``strict_yaml``: the YAML parser protocol files are read with (duplicate keys refused);
+- ``strict_yaml``: the YAML parser protocol files are read with (duplicate keys, anchors,
+  aliases and non-UTF-8 bytes refused);
+- ``sanity``: refusals over a whole parsed document (non-finite numbers, non-string keys,
+  non-JSON values) and the physics-step rule;
 - ``rules``: the semantic rules JSON Schema cannot express (ids, arms, contrasts, ...);
+- ``controller_params``: an arm's or audit's params merged over its controller's, checked
+  against the params ``sim.spec`` accepts;
 - ``located``: located conditions, resolved from the stage-2 lock at load;
 - ``canonical``: the canonical JSON form and SHA-256 every hash is taken over;
 - ``freeze``: the preregistration lock ``protocol/prereg.lock`` and the protocol stamp;
