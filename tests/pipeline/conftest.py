@@ -39,8 +39,21 @@ def protocol_dir(tmp_path: Path) -> Path:
     return copy_protocol(tmp_path)
 
 
+class _FullDumper(yaml.SafeDumper):
+    """Writes every value out, also one that appears twice (PyYAML would write an anchor
+    and an alias, which protocol files may not contain)."""
+
+    def ignore_aliases(self, data) -> bool:
+        return True
+
+
+def dump_yaml(document) -> str:
+    """YAML text of ``document`` in document key order, with no anchors or aliases."""
+    return yaml.dump(document, Dumper=_FullDumper, sort_keys=False)
+
+
 def edit_yaml(path: Path, change) -> None:
     """Parse ``path``, apply ``change(document)`` in place, write it back."""
     document = yaml.safe_load(path.read_text(encoding="utf-8"))
     change(document)
-    path.write_text(yaml.safe_dump(document, sort_keys=False), encoding="utf-8")
+    path.write_text(dump_yaml(document), encoding="utf-8")

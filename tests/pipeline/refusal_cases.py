@@ -37,7 +37,7 @@ from pipeline.__main__ import main as cli_main
 from pipeline.protocol import design, freeze
 from pipeline.protocol.errors import ProtocolError
 
-from .conftest import copy_protocol
+from .conftest import copy_protocol, dump_yaml
 
 Edit = Callable[[Path], str | None]
 """Changes the protocol copy at the given root; may return a substring the refusal's
@@ -85,7 +85,7 @@ def put(rel: str, path: tuple, value) -> Edit:
         file = root / rel
         document = yaml.safe_load(file.read_text(encoding="utf-8"))
         _dig(document, path)[path[-1]] = value
-        file.write_text(yaml.safe_dump(document, sort_keys=False), encoding="utf-8")
+        file.write_text(dump_yaml(document), encoding="utf-8")
     return edit
 
 
