@@ -7,11 +7,16 @@ Modules (one concern each):
 - ``model``: the typed, frozen objects the protocol is read through (``Study``, ``Arm``,
   ``Condition``, ``Family``, ``Controller``, ...);
 - ``schemas``: the JSON Schemas and the validation that names file, field and rule;
+- ``strict_yaml``: the YAML parser protocol files are read with (duplicate keys, anchors,
+  aliases and non-UTF-8 bytes refused);
+- ``sanity``: refusals over a whole parsed document (non-finite numbers, non-string keys,
+  non-JSON values) and the physics-step rule;
 - ``points``: a condition's design point and calibration point;
 - ``selection_rule``: a boundary study's stage-1 selection rule as declared;
 - ``lockfile``: reading and writing the prereg and stage-2 locks;
-- ``strict_yaml``: the YAML parser protocol files are read with (duplicate keys refused);
 - ``rules``: the semantic rules JSON Schema cannot express (ids, arms, contrasts, ...);
+- ``controller_params``: an arm's or audit's params merged over its controller's, checked
+  against the params ``sim.spec`` accepts;
 - ``located``: located conditions, resolved from the stage-2 lock at load;
 - ``canonical``: the canonical JSON form and SHA-256 every hash is taken over;
 - ``freeze``: the preregistration lock ``protocol/prereg.lock`` and the protocol stamp;

@@ -4,7 +4,16 @@ import copy
 import math
 from collections import Counter
 
-from pipeline.protocol import located, model, platform, points, schemas, selection_rule
+from pipeline.protocol import (
+    controller_params,
+    located,
+    model,
+    platform,
+    points,
+    sanity,
+    schemas,
+    selection_rule,
+)
 from pipeline.protocol.errors import ProtocolError
 
 MIN_SESSIONS = 2
@@ -93,6 +102,7 @@ def check_study(protocol, study_id: str) -> None:
         raise ProtocolError(file, "pairs_per_session",
                             f"paired repetitions must be >= {MIN_PAIRS}",
                             f"got {study['pairs_per_session']}")
+    sanity.check_physics_step(study, protocol.vehicle["run"]["control_dt_s"], file)
     if study["noise"] not in protocol.noise_models:
         raise ProtocolError(file, "noise", "unknown noise model",
                             f"'{study['noise']}' is not in {protocol.path('noise.yaml')}")
@@ -122,6 +132,9 @@ def check_study(protocol, study_id: str) -> None:
                                 "the gate table is embedded by the pipeline",
                                 "use a speed-gated controller and calibrated_by; the table "
                                 "comes from the calibration's gate.parquet")
+        if "params" in arm:
+            controller_params.check_merged(protocol, arm["controller"], arm["params"], file,
+                                           f"arms[{index}].params")
 
 
 def check_overrides(protocol, study_id: str) -> None:
@@ -334,8 +347,10 @@ def check_gated_conditions(protocol, study_id: str, arm_id: str) -> None:
 def _check_merged_selector(protocol, controller: str, params: dict, file: str,
                            where: str) -> dict:
     """``params`` deep-merged over selector ``controller``'s params must still satisfy the
-    controllers schema's ``$defs.selector``; errors name ``<where>.selector.<key>``.
+    controllers schema's ``$defs.params`` (``controller_params.check_merged``) and
+    ``$defs.selector``; errors name ``<where>.selector.<key>``.
     Returns the merged ``selector`` mapping."""
+    controller_params.check_merged(protocol, controller, params, file, where)
     schema = schemas.load_schema("controllers")
     selector_schema = {"$defs": schema["$defs"], "$ref": "#/$defs/selector"}
     merged = platform.deep_merge(protocol.controller_docs[controller].get("params", {}), params)

@@ -23,20 +23,37 @@ def repository_protocol(profile: str) -> Path:
     return TEST_PROTOCOL if profile == "ci" else REPO / "protocol"
 
 
-@pytest.fixture
-def protocol_dir(tmp_path: Path) -> Path:
-    """One directory a test may edit freely: a copy of protocol/ (without its lock) with the
-    ci test protocol's profile, studies and claims added, so that every profile loads from
-    it."""
-    target = tmp_path / "protocol"
+def copy_protocol(parent: Path) -> Path:
+    """``parent/protocol``: a copy of protocol/ (without its lock) with the ci test
+    protocol's profile, studies and claims added, so that every profile loads from it."""
+    target = parent / "protocol"
     shutil.copytree(REPO / "protocol", target, ignore=shutil.ignore_patterns("prereg.lock"))
     for folder in ("profiles", "studies", "claims"):
         shutil.copytree(TEST_PROTOCOL / folder, target / folder, dirs_exist_ok=True)
     return target
 
 
+@pytest.fixture
+def protocol_dir(tmp_path: Path) -> Path:
+    """One directory a test may edit freely (:func:`copy_protocol`)."""
+    return copy_protocol(tmp_path)
+
+
+class _FullDumper(yaml.SafeDumper):
+    """Writes every value out, also one that appears twice (PyYAML would write an anchor
+    and an alias, which protocol files may not contain)."""
+
+    def ignore_aliases(self, data) -> bool:
+        return True
+
+
+def dump_yaml(document) -> str:
+    """YAML text of ``document`` in document key order, with no anchors or aliases."""
+    return yaml.dump(document, Dumper=_FullDumper, sort_keys=False)
+
+
 def edit_yaml(path: Path, change) -> None:
     """Parse ``path``, apply ``change(document)`` in place, write it back."""
     document = yaml.safe_load(path.read_text(encoding="utf-8"))
     change(document)
-    path.write_text(yaml.safe_dump(document, sort_keys=False), encoding="utf-8")
+    path.write_text(dump_yaml(document), encoding="utf-8")
