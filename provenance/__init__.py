@@ -11,6 +11,7 @@ from provenance.parquet import (
     make,
     package_versions,
     read_provenance,
+    write_json,
     write_table,
 )
 
@@ -23,5 +24,6 @@ __all__ = [
     "make",
     "package_versions",
     "read_provenance",
+    "write_json",
     "write_table",
 ]

@@ -86,6 +86,13 @@ def atomic_write_bytes(path: Path, data: bytes) -> None:
     _atomic_replace(Path(path), lambda tmp: Path(tmp).write_bytes(data))
 
 
+def write_json(path: Path, value: Any) -> None:
+    """Write ``value`` at ``path`` as JSON (two-space indent, sorted keys, final newline),
+    atomically: the form of session specs and of the locks."""
+    text = json.dumps(value, indent=2, sort_keys=True) + "\n"
+    atomic_write_bytes(Path(path), text.encode("utf-8"))
+
+
 def write_table(frame: pd.DataFrame, path: Path, provenance: Mapping[str, Any]) -> None:
     """Write ``frame`` as Parquet with ``provenance`` in its schema metadata, atomically."""
     table = pa.Table.from_pandas(frame, preserve_index=False)

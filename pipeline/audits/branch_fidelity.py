@@ -40,11 +40,15 @@ counted as such, never as a match or a mismatch.
 import itertools
 from collections.abc import Callable
 from dataclasses import dataclass
+from pathlib import Path
 
 import pandas as pd
 
+import provenance
 from pipeline.audits import branch_spec, perturbation
 from pipeline.audits.perturbation import AuditPoint, QueryDecision
+from pipeline.protocol.errors import ProtocolError
+from pipeline.sessions import embedding
 
 KEY = "branch_fidelity"
 """The calibration block: ``calibration.branch_fidelity``."""
@@ -192,3 +196,19 @@ def categories(frame: pd.DataFrame) -> tuple[Category, ...]:
 def mismatches(frame: pd.DataFrame) -> pd.DataFrame:
     """The decided queries that did not match."""
     return frame[frame["decided"] & ~frame["match"]]
+
+
+def write_audit(protocol, study_id: str, out: Path) -> None:
+    """The job of rule ``branch_fidelity``: branch_fidelity.parquet of a calibration study,
+    one row per query of the suite (expected against observed branch)."""
+    if study_id not in protocol.branch_fidelity_studies:
+        raise ProtocolError(protocol.path(f"studies/{study_id}.yaml"),
+                            f"calibration.{KEY}", "no branch-fidelity audit",
+                            f"'{study_id}' is not a calibration study with an audit block")
+    rows, entry = embedding.load_tables(protocol, study_id)
+    block = perturbation.audit_block(protocol, study_id, KEY)
+    points = perturbation.audit_points(protocol, study_id, rows, KEY)
+    frame = audit(suite(points, block["boundary_inset"]))
+    provenance.write_table(frame, out, provenance.make(
+        protocol, study=study_id, calibration=entry, branch_fidelity=block,
+        outcome_eligible=eligible_rows(rows["outcome"])))

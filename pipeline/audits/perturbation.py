@@ -37,11 +37,14 @@ import itertools
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass, replace
+from pathlib import Path
 from typing import TYPE_CHECKING
 
 import pandas as pd
 
+import provenance
 from pipeline.protocol import platform
+from pipeline.protocol.errors import ProtocolError
 from pipeline.protocol.model import Condition
 from pipeline.protocol.points import calibration_point
 from pipeline.sessions import embedding
@@ -272,3 +275,17 @@ def summarize(frame: pd.DataFrame) -> AuditSummary:
     return AuditSummary(len(frame), frame["condition"].nunique(),
                         int(frame["flipped"].sum()), int(frame["harmful"].sum()),
                         by_error, by_condition, invariance(frame))
+
+
+def write_audit(protocol, study_id: str, out: Path) -> None:
+    """The job of rule ``perturbation_audit``: perturbation.parquet of a calibration
+    study, one row per (calibration point, angle error, speed error) query."""
+    if study_id not in protocol.perturbation_studies:
+        raise ProtocolError(protocol.path(f"studies/{study_id}.yaml"),
+                            "calibration.perturbation_audit", "no perturbation audit",
+                            f"'{study_id}' is not a calibration study with an audit block")
+    rows, entry = embedding.load_tables(protocol, study_id)
+    block = audit_block(protocol, study_id)
+    frame = audit(audit_points(protocol, study_id, rows), ErrorGrid.from_protocol(block))
+    provenance.write_table(frame, out, provenance.make(
+        protocol, study=study_id, calibration=entry, perturbation_audit=block))

@@ -9,6 +9,7 @@ from pipeline.calibration.selector_tables import (
     calibration_runs,
     digest,
     records,
+    write_tables,
 )
 
 __all__ = [
@@ -18,4 +19,5 @@ __all__ = [
     "calibration_runs",
     "digest",
     "records",
+    "write_tables",
 ]

@@ -23,8 +23,15 @@ interpolates in speed only (nearest row), never across angles.
 
 import math
 from dataclasses import dataclass
+from pathlib import Path
 
 import pandas as pd
+import pyarrow.parquet as pq
+
+import provenance
+from pipeline.calibration import selector_tables
+from pipeline.protocol.errors import ProtocolError
+from pipeline.tables.runs import check_same_protocol, inherited_provenance
 
 TABLE = "gate"
 """Name of the table (``results/<calibration study>/gate.parquet``)."""
@@ -97,3 +104,22 @@ def gate_rows(rows: list[dict], cls: str, angle_deg: float) -> list[dict]:
     return [{"entry_speed_mps": float(r["entry_speed_mps"]), "feasible": bool(r["feasible"])}
             for r in sorted(rows, key=lambda r: r["entry_speed_mps"])
             if r["profile_class"] == cls and float(r["angle_deg"]) == float(angle_deg)]
+
+
+def write_gate_table(protocol, study_id: str, runs_path: Path, out: Path) -> None:
+    """The job of rule ``gate_table``: gate.parquet of a calibration study with a
+    ``calibration.gate_rule``."""
+    if study_id not in protocol.gate_studies:
+        raise ProtocolError(protocol.path(f"studies/{study_id}.yaml"), "calibration.gate_rule",
+                            "no gate rule", f"'{study_id}' is not a calibration study with "
+                            "a gate_rule block")
+    prov = check_same_protocol(Path(runs_path), protocol)
+    runs, excluded = selector_tables.calibration_runs(protocol, study_id,
+                                                      pq.read_table(runs_path).to_pandas())
+    block = protocol.studies[study_id].calibration
+    frame = build(runs, GateRule.from_protocol(block.gate_rule))
+    provenance.write_table(frame, out, provenance.make(
+        protocol, study=study_id, **inherited_provenance(prov), table=TABLE,
+        table_sha256=selector_tables.digest(frame), runs_used=len(runs),
+        runs_excluded_timebase=excluded, gate_rule=block.gate_rule,
+        profile_classes=block.profile_classes))

@@ -10,13 +10,19 @@ nuisance, not a coordinate). ``sim.control`` is imported inside the builder, so 
 protocol checks do not import the simulator.
 """
 
+from collections.abc import Mapping
+from pathlib import Path
 from typing import Any
 
 import numpy as np
 import pandas as pd
+import pyarrow.parquet as pq
 
+import provenance
 from pipeline.protocol.canonical import sha256_of
+from pipeline.protocol.errors import ProtocolError
 from pipeline.protocol.points import POINT_COLUMNS, calibration_points
+from pipeline.tables.runs import check_same_protocol, inherited_provenance
 
 TABLES = ("calmap", "outcome", "baseline")
 """The tables a calibration study yields, in build order."""
@@ -71,3 +77,20 @@ def digest(frame: pd.DataFrame) -> str:
     """Content hash of a table: SHA-256 of the canonical JSON of its rows (the
     ``pipeline.canonical`` form), independent of file layout and Parquet metadata."""
     return sha256_of(records(frame))
+
+
+def write_tables(protocol, study_id: str, runs_path: Path, outs: Mapping[str, Path]) -> None:
+    """The job of rule ``calibration_tables``: every table of ``TABLES`` of a calibration
+    study at ``outs[table]``, each with its content hash and the study's calibration block
+    in its provenance."""
+    if study_id not in protocol.calibration_studies:
+        raise ProtocolError(protocol.path(f"studies/{study_id}.yaml"), "calibration",
+                            "not a calibration study", f"'{study_id}'")
+    prov = check_same_protocol(Path(runs_path), protocol)
+    runs, excluded = calibration_runs(protocol, study_id, pq.read_table(runs_path).to_pandas())
+    for table in TABLES:
+        frame = build(protocol, study_id, runs, table)
+        provenance.write_table(frame, outs[table], provenance.make(
+            protocol, study=study_id, **inherited_provenance(prov), table=table,
+            table_sha256=digest(frame), runs_used=len(runs), runs_excluded_timebase=excluded,
+            **protocol.studies[study_id].calibration.as_record()))

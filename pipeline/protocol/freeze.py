@@ -109,6 +109,16 @@ def verify(proto: loader.Protocol) -> dict[str, Any]:
     return entry
 
 
+def load_frozen(profile: str, root: Path = loader.PROTOCOL_DIR,
+                stage2_lock: Path | None = None) -> loader.Protocol:
+    """The profile, validated, refused unless it equals its frozen version and passes the
+    design check: what every pipeline job runs under."""
+    proto = loader.load(profile, root, stage2_lock=stage2_lock)
+    verify(proto)
+    design.check(proto)
+    return proto
+
+
 def stamp_content(proto: loader.Protocol) -> dict[str, Any]:
     """The protocol stamp: profile, hash, per-file hashes and the design-check rows."""
     return {"profile": proto.profile, "protocol_sha256": proto.sha256,

@@ -36,5 +36,4 @@ def read(path: Path, empty: Callable[[], dict[str, Any]], required: Iterable[str
 
 def write(path: Path, lock: dict[str, Any]) -> None:
     """Write ``lock`` at ``path`` (canonical layout, atomically)."""
-    text = json.dumps(lock, indent=2, sort_keys=True) + "\n"
-    provenance.atomic_write_bytes(Path(path), text.encode("utf-8"))
+    provenance.write_json(Path(path), lock)

@@ -105,3 +105,11 @@ def render(protocol, entry: Replay, spec_path: Path, runs_path: Path, out: Path)
                                 f"{entry.session}, pair {entry.pair} (re-simulated, "
                                 "verified against the recorded events)")
     return drawn
+
+
+def write_replay(protocol, study: str, condition: str, session: int, pair: int,
+                 spec_path: Path, runs_path: Path, out: Path) -> list[str]:
+    """The job of rule ``replay``: re-simulate one replay the profile lists, verify it
+    against the recorded run, draw it at ``out``; return the run ids drawn."""
+    entry = find(protocol, study, condition, session, pair)
+    return render(protocol, entry, Path(spec_path), Path(runs_path), Path(out))

@@ -1,9 +1,8 @@
-"""Per-study run table (endpoints) and effects table, from session outputs.
+"""The run table of a study (results/<study>/runs.parquet): every session's run records
+with the endpoints computed from their traces and the integrity flags the contrast gates
+use (docs/interfaces.md, run table; docs/statistics.md, endpoints and gates)."""
 
-``analysis`` is imported inside the functions that use it, so that the many small
-spec jobs (``python -m pipeline spec``) do not pay for importing the statistics stack.
-"""
-
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -17,8 +16,6 @@ from pipeline.protocol import located
 from pipeline.protocol.errors import ProtocolError
 
 SORT_KEYS = ["condition", "session", "pair", "order"]
-EMPTY_EFFECTS_COLUMNS = ("id", "family", "status", "condition", "arm_a", "arm_b", "endpoint",
-                         "alternative")
 
 
 def endpoint_params(protocol) -> dict[str, Any]:
@@ -44,16 +41,28 @@ def _is_true(value: Any) -> bool:
 
 
 def gate_flags(row: dict[str, Any]) -> dict[str, bool]:
-    """Per-run integrity flags the contrast gates use (SPEC §8)."""
+    """Per-run integrity flags the contrast gates use: the ballistic time-base check, a
+    complete post-touchdown window, no wheel beyond the 221.2 rad/s hard limit (paper
+    Sec. IV; docs/statistics.md, gates)."""
     return {"gate_timebase_ok": _is_true(row["timebase_ok"]),
             "gate_window_complete": _is_true(row["window_complete"]),
             "gate_hard_limit_ok": not _is_true(row["wheel_over_221_2"])}
 
 
-def run_table(protocol, study_id: str) -> tuple[pd.DataFrame, dict[str, Any]]:
-    """One row per run of the study: record, endpoints, gate flags; and the session seeds,
-    endpoint params and the ``calibration`` provenance entry of every session (None for a
-    study without a selector) by session runs path.
+@dataclass(frozen=True)
+class RunTable:
+    """A study's run table and what its provenance records: the session seeds by
+    ``condition/session``, the endpoint params, and the ``calibration`` provenance entry
+    of every session's records by path (None for a study without a calibration)."""
+
+    frame: pd.DataFrame
+    session_seeds: dict[str, int | None]
+    endpoint_params: dict[str, Any]
+    calibrations: dict[str, Any]
+
+
+def run_table(protocol, study_id: str) -> RunTable:
+    """One row per run of the study: record, endpoints, gate flags (``RunTable``).
 
     Where sim's run record and ``run_endpoints`` share a name (``takeoff_v_mps``,
     ``first_contact_pitch_rad``, ...), the endpoint (computed from the trace) keeps the
@@ -83,58 +92,7 @@ def run_table(protocol, study_id: str) -> tuple[pd.DataFrame, dict[str, Any]]:
                    **endpoints}
             rows.append({**row, **gate_flags(row)})
     frame = pd.DataFrame(rows).sort_values(SORT_KEYS, kind="stable").reset_index(drop=True)
-    return frame, {"session_seeds": seeds, "endpoint_params": params,
-                   "calibration": calibrations}
-
-
-def effects_table(protocol, study_id: str, runs: pd.DataFrame) -> pd.DataFrame:
-    """``analysis.contrasts.contrast_table`` over the study's preregistered contrasts.
-
-    A study without contrasts (e.g. the descriptive static-authority study) gets an
-    effects table with the contrast-spec columns and no rows.
-    """
-    # deferred: analysis.contrasts loads scipy (~1.3 s); only the effects jobs need it
-    from analysis.contrasts import contrast_table
-
-    specs = protocol.contrasts(study_id)
-    if not specs:
-        return pd.DataFrame(columns=list(EMPTY_EFFECTS_COLUMNS))
-    boot = protocol.analysis["bootstrap"]
-    return contrast_table(runs, specs, alpha=protocol.analysis["alpha"],
-                          n_resamples=boot["n_resamples"], seed=boot["seed"],
-                          not_run=not_run_contrasts(protocol, study_id, specs))
-
-
-def cross_study_effects_table(protocol, family_id: str,
-                              runs: dict[str, pd.DataFrame]) -> pd.DataFrame:
-    """``analysis.contrasts.cross_study_table`` over one cross-study family's contrasts,
-    from the run tables of its studies (``runs``: study -> run table)."""
-    from analysis.contrasts import cross_study_table  # deferred: scipy, as above
-
-    boot = protocol.analysis["bootstrap"]
-    return cross_study_table(runs, protocol.cross_study_contrasts(family_id),
-                             alpha=protocol.analysis["alpha"],
-                             n_resamples=boot["n_resamples"], seed=boot["seed"])
-
-
-def not_run_contrasts(protocol, study_id: str, specs: list[dict]) -> dict[str, str]:
-    """Contrast id -> reason, for the contrasts at (or, condition-weighted, over) a located
-    condition whose stage 1 chose no point (``pipeline.located``). A pending located
-    condition is refused: its stage 1 must be locked before the study is analysed."""
-    states = located.of_study(protocol.located, study_id)
-    out = {}
-    for spec in specs:
-        for condition in spec.get("conditions") or [spec["condition"]]:
-            state = states.get(condition)
-            if state is None or state.status == located.RESOLVED:
-                continue
-            if state.status == located.PENDING:
-                raise ProtocolError(protocol.path(f"studies/{study_id}.yaml"),
-                                    f"conditions.{condition}", "located condition pending",
-                                    f"{state.reason}; run the boundary step of "
-                                    f"'{state.source}' first")
-            out.setdefault(spec["id"], f"located from '{state.source}': {state.reason}")
-    return out
+    return RunTable(frame, seeds, params, calibrations)
 
 
 def located_provenance(protocol, study_id: str) -> dict[str, Any]:
@@ -143,3 +101,26 @@ def located_provenance(protocol, study_id: str) -> dict[str, Any]:
     condition and the stage-1 records hash the stage-2 lock holds."""
     states = located.of_study(protocol.located, study_id)
     return {"located": {c: s.as_record() for c, s in sorted(states.items())}} if states else {}
+
+
+def inherited_provenance(prov: dict[str, Any]) -> dict[str, Any]:
+    """Provenance items an output inherits from its input table: the session seeds and,
+    for a calibrated study, the calibration tables' hashes."""
+    return {k: prov[k] for k in ("session_seeds", "calibration") if k in prov}
+
+
+def write_run_table(protocol, study_id: str, out: Path) -> None:
+    """The job of rule ``run_table``: results/<study>/runs.parquet with its provenance
+    (seeds, endpoint params, the calibration the sessions embedded, located conditions);
+    sessions built from other calibration tables than the current ones are refused."""
+    # deferred: pipeline.sessions.embedding imports this module (an import cycle otherwise)
+    from pipeline.sessions import embedding
+
+    table = run_table(protocol, study_id)
+    extra: dict[str, Any] = {"session_seeds": table.session_seeds,
+                             "endpoint_params": table.endpoint_params}
+    if study_id in protocol.calibrated_studies:
+        extra["calibration"] = embedding.check_sessions(protocol, study_id,
+                                                        table.calibrations)
+    provenance.write_table(table.frame, out, provenance.make(
+        protocol, study=study_id, **extra, **located_provenance(protocol, study_id)))
