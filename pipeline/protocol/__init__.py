@@ -14,7 +14,10 @@ Modules (one concern each):
 - ``points``: a condition's design point and calibration point;
 - ``selection_rule``: a boundary study's stage-1 selection rule as declared;
 - ``lockfile``: reading and writing the prereg and stage-2 locks;
-- ``rules``: the semantic rules JSON Schema cannot express (ids, arms, contrasts, ...);
+- ``rules``: the semantic rules JSON Schema cannot express (ids, arms, contrasts, ...), a
+  package of one module per feature (``common``, ``studies``, ``controllers``,
+  ``calibration``, ``audits``, ``selector``, ``boundary``, ``families``, ``replays``,
+  ``located_conditions``) whose ``check`` runs them all;
 - ``controller_params``: an arm's or audit's params merged over its controller's, checked
   against the params ``sim.spec`` accepts;
 - ``located``: located conditions, resolved from the stage-2 lock at load;
