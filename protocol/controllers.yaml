@@ -2,7 +2,8 @@
 # controllers.schema.yaml. params are merged over vehicle.yaml controller_defaults by sim;
 # an arm's params are deep-merged over the controller's. A selector's params.selector is
 # completed by the pipeline with the profile class and the calibration tables of the
-# study's calibration (docs/protocol.md, protocol format; docs/selector.md, selector in the run loop).
+# study's calibration (docs/protocol.md, studies: selector study; docs/selector.md, the
+# selector in the run loop).
 controllers:
   neutral:
     description: u = 0, wheels coast in the air (natural jump)

@@ -3,7 +3,7 @@
 # Each variant is its own study (robust_{mass_lo,mass_hi,cog_fwd}_20_13); the nominal is
 # ends_20_13 (arms natural / preset_both), all 20 deg tabletop, 13 m/s, 10 x 3. Per
 # variant: (variant first-contact gain) - (nominal first-contact gain), a cross-study
-# contrast (docs/statistics.md, "Across studies"), two-sided.
+# contrast (docs/statistics.md, contrasts across conditions and studies), two-sided.
 # Descriptive (our call): the paper's statement is one of closeness ("stays within"), for
 # which a difference test is the wrong tool (a large p is not evidence of equivalence) and
 # the paper gives no equivalence margin; the rows report the differences with their

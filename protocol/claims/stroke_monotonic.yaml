@@ -7,7 +7,7 @@
 # Monotonic = both adjacent gain differences positive: (15 % gain) - (10 % gain) > 0 and
 # (20 % gain) - (15 % gain) > 0, per endpoint; a gain is the session-equal preset-minus-
 # natural effect of its study. One-sided `greater` cross-study contrasts (docs/statistics.md,
-# "Across studies": exact Wilcoxon over the 10 session tuples, sessions of
+# contrasts across conditions and studies: exact Wilcoxon over the 10 session tuples, sessions of
 # different studies being independent draws); smallest p 2^-10, Holm bound 4 x 2^-10 =
 # 0.0039 in this family of four.
 # Confirmatory (our call): the paper states monotonicity as a finding but gives point

@@ -1,7 +1,7 @@
 # Every study of the paper (Sec. V, Table I, Figs. 3-6) that the protocol format can
 # express, at the paper's N (confirmatory conditions 8 sessions x 3 pairs; N = 30 studies 10
-# x 3; screening N = 10 as 10 x 1). What it cannot express yet is listed in
-# docs/pipeline.md, gaps.
+# x 3; screening N = 10 as 10 x 1). What it cannot express is listed in docs/protocol.md,
+# the studies and where they read the paper (not expressible).
 profile: full
 description: >
   The default profile's studies plus static authority at 8 x 3, stroke scaling, takeoff-only

@@ -4,7 +4,7 @@
 # speed-match gates). The paper's -0.6 m/s target offset at 35/16 compensates BeamNG's
 # speed-controller overshoot; our P0 controller meets its target, so the target is 16 m/s.
 # Stage 2 (docs/protocol.md, located conditions): the same contrast at the condition located
-# by the stage-1 scan boundary_scan_stage1 (protocol/stage2.lock), confirmatory, in the same
+# by the stage-1 scan boundary_scan_stage1 (results/stage2.lock), confirmatory, in the same
 # family. 8 x 3 per condition.
 study: boundary
 description: >

@@ -1,7 +1,7 @@
 # Boundary confirmation, stage 2 (docs/protocol.md, located conditions; paper Sec. V-A, Fig.
 # 5(a)): DART versus DART-S at the paper's boundary condition 40°/13 m/s (prespecified
 # replication) and at the condition located by the stage-1 scan boundary_scan_stage1
-# (protocol/stage2.lock), in one claim family so that Holm covers both; forced static preset
+# (results/stage2.lock), in one claim family so that Holm covers both; forced static preset
 # + DART beside them as the arm the scan located the boundary with (descriptive). DART-S
 # embeds calibration_tabletop, whose support is 35° ± 0.5° at 12.5-13.5 m/s: at other points
 # it abstains to DART by design. Added after stage 1 of the default profile had run (a

@@ -4,7 +4,7 @@
 # post-touchdown criterion. Grid fixed before any scan data: the paper's speeds 13 and 16
 # m/s, the 8-8.5 m/s band where a prototype of this platform saw DART fail, and 10 m/s
 # between; the paper's 35 and 40 degree faces with 30 and 45 around them. The selection rule
-# picks the located condition; protocol/stage2.lock fixes it with the stage-1 data hash.
+# picks the located condition; results/stage2.lock fixes it with the stage-1 data hash.
 study: boundary_scan_stage1
 description: >
   Stage-1 boundary scan, 4 ramp angles x 5 entry speeds, DART vs static preset + DART,

@@ -1,5 +1,5 @@
 # Calibration of the 3 m tabletop class for the full profile's selector studies (paper Sec.
-# III-B, III-C; docs/selector.md, calibration; the paper audits 21 calibrated conditions):
+# III-B, III-C; docs/selector.md, a DART-S study in the pipeline; the paper audits 21 calibrated conditions):
 # 35 deg at 10 ... 16.5 m/s (the speed ladder, the timing point 11.5 and brackets of 15 and
 # 16 m/s), 30/40 deg at 12.5/13/13.5 m/s and 20/25/45 deg at 13 m/s, so the support box
 # covers alpha-hat +- 0.5 deg and the measured v-hat +- 0.2 m/s at 35/15, 35/16, 40/13 and

@@ -1,5 +1,5 @@
 # Calibration of the 3 m tabletop class for DART-S (paper Sec. III-B, III-C;
-# docs/selector.md, calibration): the deployment point 35°/13 m/s; 35°/12.5 and 35°/13.5,
+# docs/selector.md, a DART-S study in the pipeline): the deployment point 35°/13 m/s; 35°/12.5 and 35°/13.5,
 # between which the baseline interpolates the natural state over v̂ ± δv (v̂ is the measured
 # latch speed, 13 ± 0.1); 30°/13 and 40°/13, which make the class's support box span α̂ ± δα
 # = 35° ± 0.5°. Each point: the DART arm (neutral + DART) and the static and timed presets +

@@ -14,7 +14,7 @@ timeout_s: 30.0
 physics_dt_s: 0.001
 # Stage 1 of the timing valley (docs/protocol.md, located conditions): the ladder speed
 # where the preset's effect on first-contact (landing) pitch is most negative locates the
-# second condition of timing_11_5 (protocol/stage2.lock); no negative effect is a legitimate
+# second condition of timing_11_5 (results/stage2.lock); no negative effect is a legitimate
 # outcome.
 boundary:
   baseline_arm: natural

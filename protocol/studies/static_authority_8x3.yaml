@@ -1,7 +1,8 @@
 # Static authority on flat ground at the paper's design (Sec. V-B, Table I: every
 # condition 8 sessions x 3 paired repetitions). Descriptive: the report computes ride height
 # and static pitch per arm from the settle traces (docs/pipeline.md, report); no run-table
-# endpoint exists for a contrast (docs/pipeline.md, gaps).
+# endpoint exists for a contrast (docs/protocol.md, the studies and where they read the
+# paper: not expressible).
 study: static_authority_8x3
 description: >
   Neutral, nose-up, nose-down, full lift and full drop settled on flat ground; 8 sessions x 3 pairs.

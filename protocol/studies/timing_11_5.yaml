@@ -4,7 +4,7 @@
 # The paper's "timing intervention" is the ground action alone (Sec. V-C studies the presets
 # before the selector), so the arms fly without airborne control. Stage 2 (docs/protocol.md,
 # located conditions): the same arms at the valley speed the ladder speed_ladder_35 locates
-# (protocol/stage2.lock). 8 x 3 per condition.
+# (results/stage2.lock). 8 x 3 per condition.
 study: timing_11_5
 description: >
   35 deg tabletop, 11.5 m/s: static preset, timed 0.35 s, timed 0.15 s, post-touchdown; 8 sessions x 3 pairs.

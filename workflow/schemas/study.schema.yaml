@@ -71,7 +71,7 @@ properties:
     additionalProperties: false
     required: [profile_classes, outcome_rule]
     description: >
-      Makes this a calibration study (docs/protocol.md, protocol format): its run table is turned
+      Makes this a calibration study (docs/protocol.md, studies: calibration study): its run table is turned
       into calmap.parquet, outcome.parquet and baseline.parquet. Each condition is one
       calibration point (profile class of its terrain, designed angle, entry speed); the
       arms are the DART arm (neutral ground action) and forced presets, all with DART.
@@ -102,7 +102,7 @@ properties:
         required: [min_success_rate]
         description: >
           Makes the study also yield gate.parquet, the DART speed gate's table (paper Sec.
-          III-C; docs/protocol.md, protocol format): a calibration point is feasible iff at least
+          III-C; docs/protocol.md, studies: calibration study): a calibration point is feasible iff at least
           min_success_rate of its DART-arm runs land (post-touchdown criterion) and, if
           max_landing_pitch_error_deg is given, first-contact pitch within that many
           degrees of the landing surface's (theta_surf). Both thresholds are ours.
@@ -114,7 +114,7 @@ properties:
         additionalProperties: false
         required: [controller, angle_error_deg, speed_error_mps]
         description: >
-          Selector perturbation audit (docs/protocol.md, protocol format; paper Sec. V): the
+          Selector perturbation audit (docs/protocol.md, studies: calibration study; paper Sec. V): the
           decision of the named selector, with this study's tables, at every calibration
           point for every (angle error, speed error) of the grid (input-estimate errors,
           estimate minus truth), against the unperturbed decision; selector queries, no
@@ -136,7 +136,7 @@ properties:
         additionalProperties: false
         required: [controller, boundary_inset]
         description: >
-          Selector branch-fidelity audit (docs/protocol.md, protocol format; paper Sec. V): the
+          Selector branch-fidelity audit (docs/protocol.md, studies: calibration study; paper Sec. V): the
           decision of the named joint selector, with this study's tables, at a query suite
           placed on the calibration points (interpolation midpoints, the points, and
           boundary queries whose error box crosses a support-box edge), against the branch
@@ -167,7 +167,7 @@ properties:
       Makes this a boundary-location scan (stage 1 of boundary location;
       docs/protocol.md, located conditions): each condition is a grid point (designed ramp angle of its
       terrain, entry speed); boundary.parquet holds k/n per arm at every point and the
-      point the preregistered selection rule picks, fixed in protocol/stage2.lock.
+      point the preregistered selection rule picks, fixed in results/stage2.lock.
     properties:
       baseline_arm: {$ref: "#/$defs/id", description: "arm A, DART (the rule's baseline)"}
       treatment_arm: {$ref: "#/$defs/id", description: "arm B, preset + DART"}
@@ -203,7 +203,7 @@ properties:
           description: >
             a located condition (stage 2, docs/protocol.md, located conditions): it runs at the
             terrain and entry speed of the stage-1 condition that the named boundary
-            study's preregistered rule chose, as fixed in protocol/stage2.lock
+            study's preregistered rule chose, as fixed in results/stage2.lock
           properties:
             id: {$ref: "#/$defs/id"}
             located_from: {$ref: "#/$defs/id", description: a boundary study of the profile}

@@ -1,4 +1,4 @@
-# CI: one cross-study contrast (docs/interfaces.md, "Cross-study contrasts"), so
+# CI: one cross-study contrast (docs/interfaces.md, contrast spec: cross-study), so
 # the workflow tests build a cross-study effects table from two run tables and the report
 # lists its row. ci_ladder's 8 m/s condition and ci_jump's only condition are the same
 # ramp, speed and arms, run in different studies with their own sessions: the contrast is

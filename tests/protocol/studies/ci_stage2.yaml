@@ -1,6 +1,8 @@
 # CI: stage 2 of boundary location (docs/protocol.md, located conditions): a fixed condition and two
 # located ones, from the grid scan ci_boundary and from the ladder ci_ladder; their
-# sessions exist only after the stage-1 checkpoint has written protocol/stage2.lock.
+# sessions exist only once the stage-2 lock (results/stage2.lock) holds both picks: the
+# first Snakemake invocation builds stage 1, the second stage 2 (docs/pipeline.md, make run:
+# two invocations).
 study: ci_stage2
 description: DART vs static preset + DART at a fixed and two located conditions, 2 x 1 pair
 seed: 9041
