@@ -1,7 +1,7 @@
 """Cross-study contrasts: a weighted sum over (study, condition) terms of each term's arm
 difference (paper Sec. V-C, Table I: stroke-scaling monotonicity and robustness versus
 nominal, where each variant is its own study; docs/interfaces.md, contrast spec;
-docs/statistics.md, "Across studies").
+docs/statistics.md, contrasts across conditions and studies).
 
 A spec gives ``terms``, each ``{study, condition, arm_a, arm_b, weight}`` (at least two
 terms over at least two studies, one per (study, condition), nonzero weights summing to

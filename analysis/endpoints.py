@@ -24,7 +24,7 @@ Event indices (control steps, 0-based; definitions in docs/statistics.md):
   k_fc (t in [t_fc, t_fc + 2 s)); complete when the trace holds all of them.
 
 Wheel contact flags are used as recorded (sim applies the "distance <= 0 or normal
-force > 0" rule; docs/platform.md, contact).
+force > 0" rule; docs/platform.md, physics settings).
 """
 
 from __future__ import annotations

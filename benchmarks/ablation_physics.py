@@ -1,5 +1,6 @@
-"""Physics-option ablation at the paper's conditions (docs/platform.md, physics options and
-ablation): what each declared physics option (an effect a plain rigid-body car lacks) changes.
+"""Physics-option ablation at the paper's conditions (docs/platform.md, physics options;
+docs/findings.md, the platform: ablation): what each declared physics option (an effect a
+plain rigid-body car lacks) changes.
 
 For each option set (all off = the rigid-body car; each option of protocol/vehicle.yaml
 ``physics:`` alone; all on but one option; all on = the protocol default) and each

@@ -1,5 +1,5 @@
 """Simulator cost on one core (goal ≤ 0.05 wall s per simulated second;
-docs/platform.md, cost).
+docs/findings.md, the platform: cost).
 
 Prints, for the 35°/13 m/s tabletop run with control and logging (neutral and DART):
 wall seconds per simulated second and runs per second in one warm session, the cost of

@@ -1,6 +1,6 @@
 """Provenance of every output: one dict in the Arrow schema metadata of each Parquet.
 
-Key ``dart_s.provenance`` (docs/interfaces.md section 3) holds JSON with the protocol
+Key ``dart_s.provenance`` (docs/interfaces.md, provenance metadata) holds JSON with the protocol
 profile and hash, the code version (git commit and dirty flag), package versions and
 the seeds that produced the data. The simulator's sessions (``python -m sim``) and every
 pipeline stage write and read their tables through this one module.

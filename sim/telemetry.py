@@ -1,4 +1,5 @@
-"""Trace rows and the run-event record (docs/interfaces.md, `sim.simulate`; docs/platform.md, run).
+"""Trace rows and the run-event record (docs/interfaces.md, `sim.simulate`; docs/platform.md,
+run phases).
 
 One trace row per 10 ms control step: the state at ``t_s`` and the commands computed at
 ``t_s`` and held over the following step.  Positions and velocities are the chassis COM's

@@ -1,13 +1,13 @@
 """One PyBullet world: ground, ramp mesh and vehicle in a given connection (docs/platform.md).
 
-Settings measured to be required (docs/platform.md, physics): manual 1 ms ``stepSimulation``
-(10 sub-steps per 10 ms control step), the spring-damper force recomputed every sub-step and
-applied by TORQUE_CONTROL on the prismatic joint, zero link damping, ``maxJointVelocity``
-1000, the default velocity motors disabled (VELOCITY_CONTROL, force 0), sphere wheels,
-friction 1 with rolling/spinning friction and restitution 0, and a wheel counted as touching
-only at contact distance ≤ 0 or normal force > 0.  Contact ERP is lowered to 0.01 (our
-choice, measured: time-step convergence of the takeoff state) and the bump stop is damped
-(sim.vehicle; measured: roll symmetry after hard landings).
+Settings measured to be required (docs/platform.md, physics settings): manual 1 ms
+``stepSimulation`` (10 sub-steps per 10 ms control step), the spring-damper force recomputed every
+sub-step and applied by TORQUE_CONTROL on the prismatic joint, zero link damping,
+``maxJointVelocity`` 1000, the default velocity motors disabled (VELOCITY_CONTROL, force 0), sphere
+wheels, friction 1 with rolling/spinning friction and restitution 0, and a wheel counted as touching
+only at contact distance ≤ 0 or normal force > 0.  Contact ERP is lowered to 0.01 (our choice,
+measured: time-step convergence of the takeoff state) and the bump stop is damped (sim.vehicle;
+measured: roll symmetry after hard landings).
 
 The declared physics options (protocol/vehicle.yaml ``physics:``, sim.physics) act every
 sub-step: the motor envelope clips each wheel torque at the current spin, the spin-down
@@ -280,7 +280,7 @@ class World:
 
     def state(self) -> State:
         """Read the state after the last step: COM pose and velocity, body rates, strokes, wheel
-        spins, contacts and the mass-aggregated vertical velocity (docs/platform.md, run)."""
+        spins, contacts and the mass-aggregated vertical velocity (docs/platform.md, run phases)."""
         cid, body = self.client, self.body
         pos, orn = pb.getBasePositionAndOrientation(body, physicsClientId=cid)
         vel, ang = pb.getBaseVelocity(body, physicsClientId=cid)

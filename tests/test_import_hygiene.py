@@ -1,7 +1,7 @@
 """Import hygiene of the project's packages, checked on their source (``ast``; nothing
 is imported).
 
-The rule (README, code conventions): no import cycles, no private names across
+The rule (docs/interfaces.md, first section): no import cycles, no private names across
 modules, no imports inside functions without a stated reason. Each check below reports
 every offender as ``path:line: what``; the self-tests at the end run the checker on small
 synthetic sources, so that each check is known to be able to fail.

@@ -1,4 +1,5 @@
-"""Boundary location, stage 1 → stage 2: the preregistered selection rules (issue 7 §2).
+"""Boundary location, stage 1 → stage 2: the preregistered selection rules (docs/protocol.md,
+boundary location).
 
 Stage 1 scans ramp angle × entry speed with DART and forced preset + DART (and the 35°
 speed ladder for the timing valley). A rule written in the protocol *before* stage 1 runs

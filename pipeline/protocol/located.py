@@ -4,7 +4,7 @@ A study condition may read ``{id: located, located_from: <boundary study>}`` ins
 naming a terrain and a speed. It then takes the terrain (with overrides) and the entry
 speed of the stage-1 condition that the boundary study's preregistered selection rule
 chose, as fixed in the stage-2 lock (``results/stage2.lock``) under ``<profile>/<boundary study>``
-(``pipeline.stage2``). Its status is one of
+(``pipeline.boundary.stage2``). Its status is one of
 
 - ``resolved``: the lock entry chose a condition; the located condition runs there;
 - ``none``: the rule found no eligible point (a legitimate stage-1 outcome); the condition

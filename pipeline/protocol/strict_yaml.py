@@ -6,7 +6,7 @@ be unique), so ``{id: a, id: b}`` in a protocol file would silently preregister 
 The parser is libyaml's (``CSafeLoader``) where PyYAML was built with it, else PyYAML's
 pure-Python one: the same documents, parsed much faster. Every pipeline process parses
 the whole protocol closure (about 90 files); with the pure-Python parser that cost
-seconds of CPU per job (docs/pipeline.md §5, "Per-job cost").
+seconds of CPU per job (docs/pipeline.md, logs and cost).
 
 Two more refusals, both before anything is constructed:
 

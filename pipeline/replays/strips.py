@@ -42,7 +42,7 @@ def find(protocol, study: str, condition: str, session: int, pair: int) -> Repla
 
 def recorded_events(row: dict, events: list[str]) -> dict:
     """The recorded value of each event in a run-table row (an event whose name an
-    endpoint column took is kept as ``sim_<name>``, docs/interfaces.md, Parquet outputs)."""
+    endpoint column took is kept as ``sim_<name>``, docs/interfaces.md, run table)."""
     return {k: row[f"sim_{k}"] if f"sim_{k}" in row else row[k] for k in events if
             k in row or f"sim_{k}" in row}
 

@@ -1,7 +1,7 @@
-"""Cross-study rows of analysis.contrasts.cross_study_table (docs/statistics.md, "Across
-studies"; docs/interfaces.md, contrast spec): values against an independent computation from the run
-tables and scipy's exact Wilcoxon, the bootstrap reproducible from its seed, the same
-row as a condition-weighted contrast of the same data, unequal S, gates per term,
+"""Cross-study rows of analysis.contrasts.cross_study_table (docs/statistics.md, contrasts across
+conditions and studies; docs/interfaces.md, contrast spec): values against an independent
+computation from the run tables and scipy's exact Wilcoxon, the bootstrap reproducible from its
+seed, the same row as a condition-weighted contrast of the same data, unequal S, gates per term,
 validation messages naming the field."""
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""Stage-1 → stage-2 selection rules on synthetic scans (issue 7 §2)."""
+"""Stage-1 → stage-2 selection rules on synthetic scans (docs/protocol.md, boundary location)."""
 
 import math
 

@@ -1,4 +1,5 @@
-"""Boundary-scan studies (issue 7 §2, stage 1): validation messages and grid points."""
+"""Boundary-scan studies (stage 1; docs/protocol.md, boundary location): validation messages
+and grid points."""
 
 from types import SimpleNamespace
 

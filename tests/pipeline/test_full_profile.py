@@ -1,5 +1,5 @@
-"""The `full` profile (issue 6 item 1): it loads, validates, is frozen and passes the
-design check, without running anything."""
+"""The `full` profile (docs/protocol.md, profiles and their closure): it loads, validates, is
+frozen and passes the design check, without running anything."""
 
 from pipeline import protocol
 from pipeline.protocol import design, freeze

@@ -1,5 +1,6 @@
-"""Located conditions, stage 2 of boundary location (issue 7 §2, docs/pipeline.md §6b):
-resolution from the stage-2 lock, refusals, seeds, and contrasts that did not run."""
+"""Located conditions, stage 2 of boundary location (docs/protocol.md, located conditions;
+docs/pipeline.md, make run: two invocations): resolution from the stage-2 lock, refusals, seeds, and
+contrasts that did not run."""
 
 import json
 import math

@@ -1,4 +1,4 @@
-"""The stage-2 lock refuses a changed stage-1 result (issue 7 §2)."""
+"""The stage-2 lock refuses a changed stage-1 result (docs/protocol.md, the stage-2 lock)."""
 
 import json
 

@@ -1,4 +1,4 @@
-"""Time-step convergence (docs/platform.md, time-step convergence): 1 ms physics against
+"""Time-step convergence (docs/findings.md, the platform: time step): 1 ms physics against
 0.5 ms at 35°/13 m/s.
 
 With the protocol's physics options (tyre force in place of the rigid wheel contact;

@@ -1,7 +1,7 @@
-"""Momentum exchange in flight (docs/platform.md, momentum exchange): a wheel-torque pulse
-in zero g changes the body pitch rate by Σ I_w ΔΩ / I_yy (nose-up positive) and conserves
-total angular momentum. Runs with the protocol's physics options (motor envelope, spin-down
-drag, aero: zero airspeed here), which change ΔΩ but not the exchange."""
+"""Momentum exchange in flight (docs/platform.md, reachability: the wheel budgets): a wheel-torque
+pulse in zero g changes the body pitch rate by Σ I_w ΔΩ / I_yy (nose-up positive) and conserves
+total angular momentum. Runs with the protocol's physics options (motor envelope, spin-down drag,
+aero: zero airspeed here), which change ΔΩ but not the exchange."""
 
 import numpy as np
 import pybullet as pb

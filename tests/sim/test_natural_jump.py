@@ -1,4 +1,4 @@
-"""Natural 35°/13 m/s tabletop jump (paper Fig. 3; docs/platform.md, measured jumps): a
+"""Natural 35°/13 m/s tabletop jump (paper Fig. 3; docs/findings.md, the platform): a
 prototype of this platform measured takeoff pitch 33.3°, rate −0.665 rad/s (front leaves
 first), flight 1.55 s."""
 

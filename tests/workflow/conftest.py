@@ -41,7 +41,8 @@ def make_workdir(target: Path) -> Path:
 
 
 STAGE2_PENDING = "run again to build stage 2"
-"""What the Snakefile's onsuccess prints when it built stage 1 only (docs/pipeline.md 6b)."""
+"""What the Snakefile's onsuccess prints when it built stage 1 only (docs/pipeline.md, make
+run: two invocations)."""
 
 
 def snakemake(workdir: Path, *args: str, check: bool = True) -> subprocess.CompletedProcess:

@@ -1,5 +1,5 @@
-"""Physics-option ablation summary (docs/platform.md, physics options and
-ablation).
+"""Physics-option ablation summary (docs/platform.md, physics options;
+docs/findings.md, the platform: ablation).
 
 The ablation is a set of small studies whose ids start with ``ablation_``; each runs the
 same conditions and arms (the natural jump and the static nose-up preset) with one
