@@ -63,6 +63,8 @@ onsuccess:
 
 
 rule all:
+    """The default target: stage 1 of boundary location while a located pick is pending,
+    else every output of the profile."""
     default_target: True
     localrule: True
     input:

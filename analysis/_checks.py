@@ -14,7 +14,7 @@ import pandas as pd
 
 ALTERNATIVES = ("two-sided", "greater", "less")
 WEIGHT_SUM_TOL = 1e-12
-"""Largest |Σ w| of a contrast's weights (pipeline/protocol/rules.py uses the same)."""
+"""Largest |Σ w| of a contrast's weights (pipeline/protocol/rules/families.py uses the same)."""
 
 
 def check_alternative(alternative: str) -> str:

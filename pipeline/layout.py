@@ -2,7 +2,7 @@
 
 RESULTS = "results"
 CHECK = f"{RESULTS}/protocol/{{profile}}.check.json"
-SPEC = f"{RESULTS}/specs/study={{study}}/condition={{condition}}/session={{session}}.json"
+SESSION_SPEC = f"{RESULTS}/specs/study={{study}}/condition={{condition}}/session={{session}}.json"
 SESSION_RUNS = (f"{RESULTS}/sessions/study={{study}}/condition={{condition}}/"
                 f"session={{session}}/runs.parquet")
 SESSION_TRACE = (f"{RESULTS}/traces/study={{study}}/condition={{condition}}/"

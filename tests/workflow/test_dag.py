@@ -155,3 +155,16 @@ def test_check_dag_can_fail():
     ):
         with pytest.raises(AssertionError):
             check_dag(bad, proto, "ci")
+
+
+def test_every_rule_has_a_docstring():
+    """Thin rules with docstrings: the first line of every rule body states what it makes."""
+    missing = []
+    for path in [REPO / "Snakefile", *sorted((REPO / "workflow" / "rules").glob("*.smk"))]:
+        lines = path.read_text(encoding="utf-8").splitlines()
+        for index, line in enumerate(lines):
+            if line.startswith("rule ") and line.rstrip().endswith(":"):
+                body = next((x.strip() for x in lines[index + 1:] if x.strip()), "")
+                if not body.startswith('"""'):
+                    missing.append(f"{path.relative_to(REPO)}:{index + 1}: {line.strip()}")
+    assert not missing, "rules without a docstring:\n  " + "\n  ".join(missing)

@@ -253,7 +253,7 @@ def test_a_stage1_result_without_its_lock_entry_is_refused(ci_run, tmp_path):
 def _selector_outputs(workdir, study_id="ci_selector"):
     """Every output of a ci selector study: specs, session files, study tables."""
     study = _protocol(workdir).studies[study_id]
-    paths = [p for template in (layout.SPEC, layout.SESSION_RUNS, layout.SESSION_TRACE)
+    paths = [p for template in (layout.SESSION_SPEC, layout.SESSION_RUNS, layout.SESSION_TRACE)
              for p in layout.session_paths(template, study_id, study)]
     return paths + [t.format(study=study_id) for t in
                     (layout.STUDY_RUNS, layout.STUDY_EFFECTS, layout.STUDY_DECISIONS)]

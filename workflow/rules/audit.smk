@@ -1,11 +1,14 @@
 """Selector audits of a calibration study's tables, selector queries without simulation
-(docs/pipeline.md section 6): perturbation.parquet of each calibration study with a
+(docs/selector.md, audits): perturbation.parquet of each calibration study with a
 ``calibration.perturbation_audit`` block, one row per query (calibration point x angle
 error x speed error; pipeline/audits/perturbation.py), and branch_fidelity.parquet of each with
 a ``calibration.branch_fidelity`` block (pipeline/audits/branch_fidelity.py)."""
 
 
 rule perturbation_audit:
+    """The selector perturbation audit of one calibration study
+    (pipeline.audits.perturbation.write_audit): its decision at every calibration point
+    over the grid of angle- and speed-estimate errors, no simulation."""
     input:
         CHECK,
         tables=[layout.CALIBRATION_TABLE.replace("{table}", table)
@@ -32,6 +35,9 @@ rule perturbation_audit:
 
 
 rule branch_fidelity:
+    """The selector branch-fidelity audit of one calibration study
+    (pipeline.audits.branch_fidelity.write_audit): the selector's branch at the query
+    suite against the branch the tables specify, no simulation."""
     input:
         CHECK,
         tables=[layout.CALIBRATION_TABLE.replace("{table}", table)

@@ -1,16 +1,19 @@
-"""Boundary location, stage 1 (issue 7 section 2): the scan summary (grid) or per-speed
-effects (ladder) of each boundary study, the point its preregistered selection rule picks,
-and the stage-2 lock (protocol/stage2.lock, written the first time, refused if the stage-1
-records change).
+"""Boundary location, stage 1 (paper Sec. V; docs/protocol.md, boundary location): the scan
+summary (grid) or per-speed effects (ladder) of each boundary study, the point its
+preregistered selection rule picks, and the stage-2 lock (results/stage2.lock, written the
+first time, refused if the stage-1 records change).
 
-The sessions of a study with a located condition (docs/pipeline.md 6b) are known only
-once the lock holds the choice: while a pick is pending, ``rule all`` asks for stage 1
-only, and the next invocation (``make run`` runs two) builds stage 2. (A checkpoint would
-do it in one invocation, but Snakemake 9 breaks group-components and resubmits running
-group jobs after a checkpoint on SLURM: snakemake#1217, #1628, executor-plugin-slurm#253.)"""
+The sessions of a study with a located condition are known only once the lock holds the
+choice: while a pick is pending, ``rule all`` asks for stage 1 only, and the next
+invocation (``make run`` runs two) builds stage 2 (docs/pipeline.md, make run: two
+invocations). A checkpoint would do it in one invocation, but with Snakemake 9 and the
+SLURM executor a checkpoint breaks group components and resubmits running group jobs."""
 
 
 rule boundary_select:
+    """Stage 1 of boundary location for one boundary study
+    (pipeline.boundary.stage1.write_stage1): the scan summary or ladder effects, the
+    preregistered pick, and its entry in the stage-2 lock."""
     input:
         CHECK,
         runs=layout.STUDY_RUNS,

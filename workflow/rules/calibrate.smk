@@ -1,11 +1,13 @@
 """Calibration: calmap.parquet, outcome.parquet and baseline.parquet of each calibration
-study, built together from its run table (docs/selector.md section 7), and gate.parquet
-(the DART speed gate's table, pipeline/calibration/gatetable.py) of each with a gate_rule. The session
+study, built together from its run table (docs/selector.md, calibration), and gate.parquet (the
+DART speed gate's table, pipeline/calibration/gatetable.py) of each with a gate_rule. The session
 specs of the studies it calibrates depend on the tables they embed (sessions.smk,
 ``calibration_inputs``)."""
 
 
 rule calibration_tables:
+    """The selector's calibration tables (calmap, outcome, baseline) of one calibration
+    study, from its run table (pipeline.calibration.write_tables)."""
     input:
         CHECK,
         runs=layout.STUDY_RUNS,
@@ -34,6 +36,8 @@ rule calibration_tables:
 
 
 rule gate_table:
+    """gate.parquet, the DART speed gate's table, of one calibration study with a
+    gate_rule (pipeline.calibration.gatetable.write_gate_table)."""
     input:
         CHECK,
         runs=layout.STUDY_RUNS,

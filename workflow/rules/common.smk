@@ -114,7 +114,7 @@ def calibration_inputs(wildcards):
 
 def replay_spec(wildcards):
     """Input function: the session spec a replay (replay.smk) re-simulates."""
-    return layout.SPEC.format(study=wildcards.study, condition=wildcards.condition,
+    return layout.SESSION_SPEC.format(study=wildcards.study, condition=wildcards.condition,
                               session=wildcards.session)
 
 

@@ -3,6 +3,8 @@
 
 
 rule decisions:
+    """decisions.parquet of one selector study: a row per selector request in its run
+    table (pipeline.tables.decisions.write_decisions)."""
     input:
         CHECK,
         runs=layout.STUDY_RUNS,

@@ -4,6 +4,8 @@ each cross-study family over the run tables of its studies
 
 
 rule effects:
+    """The effects table of one study: every preregistered contrast of its families over
+    its run table (pipeline.tables.effects.write_effects)."""
     input:
         CHECK,
         runs=layout.STUDY_RUNS,
@@ -27,6 +29,8 @@ rule effects:
 
 
 rule cross_study_effects:
+    """The effects table of one cross-study family, over the run tables of its studies
+    (pipeline.tables.effects.write_cross_study_effects)."""
     input:
         CHECK,
         runs=family_runs,

@@ -2,6 +2,8 @@
 
 
 rule run_table:
+    """The run table of one study: every session's records with the endpoints computed
+    from their traces and the gate flags (pipeline.tables.runs.write_run_table)."""
     input:
         CHECK,
         runs=study_inputs(layout.SESSION_RUNS),

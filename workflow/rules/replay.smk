@@ -12,6 +12,9 @@ REPLAYS = [replays.path_of(entry) for entry in replays.entries(PROTOCOL)]
 
 
 rule replay:
+    """One replay strip the profile lists: re-simulated from its session spec, refused
+    unless its events equal the recorded run, drawn as a side-view strip
+    (pipeline.replays.strips.write_replay)."""
     input:
         CHECK,
         spec=replay_spec,

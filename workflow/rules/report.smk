@@ -9,6 +9,8 @@ functions are in common.smk. The replay strips are in category "Replays" (replay
 
 
 rule report:
+    """The report of the profile: report.md, self-contained report.html, LaTeX tables
+    and figures, every number read from the Parquet outputs (pipeline.report.build)."""
     input:
         CHECK,
         runs=expand(layout.STUDY_RUNS, study=list(PROTOCOL.studies)),

@@ -8,13 +8,17 @@ entry places it (boundary.smk).
 
 
 rule session_spec:
+    """The session spec of one (study, condition, session): its runs pair by pair in
+    seeded arm order, with seeds and nuisance drawn from the protocol hash and the
+    calibration tables a calibrated study embeds
+    (pipeline.sessions.spec.write_session_spec)."""
     input:
         CHECK,
         calibration=calibration_inputs,
         stage1=located_inputs,
         code=PIPELINE_CODE,
     output:
-        layout.SPEC,
+        layout.SESSION_SPEC,
     params:
         python=PYTHON,
         profile=PROFILE,
@@ -33,8 +37,10 @@ rule session_spec:
 
 
 rule session:
+    """One session: a fresh `python -m sim` process with its own PyBullet connection
+    runs every run of the spec and writes its records and traces."""
     input:
-        spec=layout.SPEC,
+        spec=layout.SESSION_SPEC,
         code=SIM_CODE,
     output:
         runs=layout.SESSION_RUNS,

@@ -50,7 +50,7 @@ properties:
   studies:
     description: >
       a cross-study family: the studies its contrasts' terms draw on (at least two, each
-      used by a term; pipeline/protocol/rules.py)
+      used by a term; pipeline/protocol/rules/families.py)
     type: array
     minItems: 2
     uniqueItems: true
@@ -68,7 +68,7 @@ properties:
         (condition -> weight) with arm_a and arm_b (effect sum of w_c * (arm_a - arm_b)
         effect of condition c). Across studies (a family with studies): terms, each a
         study, condition, arm pair and weight (effect sum of w_t * (arm_a_t - arm_b_t)
-        effect of term t). pipeline/protocol/rules.py checks that the arms and conditions are
+        effect of term t). pipeline/protocol/rules/families.py checks that the arms and conditions are
         those of the study (of each term's study) and that the weights sum to zero.
       oneOf:
         - required: [condition, arm_a, arm_b]

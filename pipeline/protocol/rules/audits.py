@@ -13,7 +13,7 @@ from pipeline.protocol.rules.selector import check_merged_selector
 
 ESTIMATE_OFFSETS = ("angle_estimate_offset_deg", "speed_estimate_offset_mps")
 """Selector keys the perturbation audit's grid and the branch-fidelity suite set
-(docs/selector.md section 6)."""
+(docs/selector.md, audits)."""
 
 
 def _check_audited_selector(protocol, block: dict, file, where: str, offsets_rule: str
