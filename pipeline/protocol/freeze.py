@@ -7,21 +7,33 @@ Layout::
      "profiles": {"<profile>": {"protocol_sha256": ..., "files": {"<rel>": sha256},
                                "code_version": {...}, "sequence": n}},
      "history": [{"sequence": n, "profile": ..., "protocol_sha256": ...,
-                  "previous_sha256": ... | null, "changed": {"modified": [...],
+                  "previous_sha256": ... | null, "previous_entry_sha256": ... | null,
+                  "files_sha256": ... | null, "changed": {"modified": [...],
                   "added": [...], "removed": [...]}, "code_version": {...},
-                  "frozen_at_utc": ..., "reason": ...}, ...]}
+                  "frozen_at_utc": ..., "reason": ..., "entry_sha256": ...}, ...]}
 
 The first freeze of a profile preregisters it; every later freeze of the same
 profile is a deviation and is listed as such in the report.
+
+The history is an append-only hash chain per profile (:func:`check_lock`, run whenever
+the lock is read): ``entry_sha256`` is the canonical hash of the entry without it;
+``previous_sha256`` and ``previous_entry_sha256`` repeat the ``protocol_sha256`` and
+``entry_sha256`` of the profile's previous entry (null in its first); ``files_sha256`` is
+the canonical hash of the per-file map frozen with the entry, so ``profiles[p]`` must
+agree with ``p``'s last entry. Sequences strictly increase through the file (they are
+global to it and may have gaps). An entry edited, deleted or moved, a per-file hash
+garbled, or a profile entry out of step with its history is refused naming the field.
 """
 
 import datetime as _dt
 import json
+import re
 from pathlib import Path
 from typing import Any
 
 import provenance
 from pipeline.protocol import design, loader, lockfile
+from pipeline.protocol.canonical import sha256_of
 from pipeline.protocol.errors import ProtocolError
 
 LOCK_NAME = "prereg.lock"
@@ -34,11 +46,191 @@ def lock_path(root: Path) -> Path:
     return Path(root) / LOCK_NAME
 
 
+def _empty_lock() -> dict[str, Any]:
+    return {"format": 1, "canonical_form": CANONICAL_FORM, "profiles": {}, "history": []}
+
+
 def read_lock(root: Path) -> dict[str, Any]:
-    """The lock, or an empty one if none has been written."""
-    return lockfile.read(lock_path(root), lambda: {"format": 1, "canonical_form": CANONICAL_FORM,
-                                                   "profiles": {}, "history": []},
-                         ("profiles", "history"), "lock")
+    """The lock, checked whole (:func:`check_lock`), or an empty one if none was written."""
+    path = lock_path(root)
+    lock = lockfile.read(path, _empty_lock, ("profiles", "history"), "lock")
+    check_lock(lock, path)
+    return lock
+
+
+ALTERED = "deviation record altered"
+"""The rule of every refusal of a history or profile entry that is out of its chain."""
+
+MALFORMED = "lock field malformed"
+
+_SHA256 = re.compile(r"[0-9a-f]{64}")
+_CHAIN_FIELDS = ("previous_entry_sha256", "files_sha256", "entry_sha256")
+_RESTORE = "the history is append-only; restore prereg.lock from version control"
+
+
+def entry_hash(entry: dict[str, Any]) -> str:
+    """The ``entry_sha256`` of a history entry: canonical hash of it without that field."""
+    return sha256_of({k: v for k, v in entry.items() if k != "entry_sha256"})
+
+
+def files_hash(files: dict[str, str]) -> str:
+    """The ``files_sha256`` of a per-file hash map (canonical JSON: sorted by path)."""
+    return sha256_of(files)
+
+
+def _is_sha256(value: Any) -> bool:
+    return isinstance(value, str) and _SHA256.fullmatch(value) is not None
+
+
+def _is_sequence(value: Any) -> bool:
+    return isinstance(value, int) and not isinstance(value, bool) and value >= 1
+
+
+def _check_shape(path: str, field: str, value: dict[str, Any],
+                 checks: dict[str, tuple[Any, str]]) -> None:
+    """Refuse ``value`` unless a mapping whose every key in ``checks`` passes its test."""
+    if not isinstance(value, dict):
+        raise ProtocolError(path, field, MALFORMED, "not a JSON object")
+    for key, (test, wanted) in checks.items():
+        if key not in value:
+            raise ProtocolError(path, f"{field}.{key}", "lock field missing", wanted)
+        if not test(value[key]):
+            raise ProtocolError(path, f"{field}.{key}", MALFORMED,
+                                f"{value[key]!r} is not {wanted}")
+
+
+_HEX = (_is_sha256, "a SHA-256 (64 lowercase hex digits)")
+_HEX_OR_NULL = (lambda v: v is None or _is_sha256(v), "a SHA-256 or null")
+_OBJECT = (lambda v: isinstance(v, dict), "a JSON object")
+_TEXT = (lambda v: isinstance(v, str), "a string")
+_ENTRY_SHAPE = {
+    "sequence": (_is_sequence, "a positive integer"),
+    "profile": (lambda v: isinstance(v, str) and v != "", "a profile name"),
+    "protocol_sha256": _HEX, "previous_sha256": _HEX_OR_NULL,
+    "previous_entry_sha256": _HEX_OR_NULL, "files_sha256": _HEX_OR_NULL,
+    "entry_sha256": _HEX,
+    "changed": (lambda v: isinstance(v, dict) and set(v) == {"modified", "added", "removed"}
+                and all(isinstance(f, list) and all(isinstance(x, str) for x in f)
+                        for f in v.values()),
+                "{modified, added, removed} lists of paths"),
+    "code_version": _OBJECT, "frozen_at_utc": _TEXT, "reason": _TEXT,
+}
+_PROFILE_SHAPE = {"protocol_sha256": _HEX, "files": _OBJECT, "code_version": _OBJECT,
+                  "sequence": (_is_sequence, "a positive integer")}
+
+
+def check_lock(lock: dict[str, Any], path: Path | str) -> None:
+    """Refuse a lock whose history is not an intact chain or whose profiles disagree with it.
+
+    Checked: ``history`` is a list of well-formed entries with strictly increasing
+    ``sequence``; each entry's ``entry_sha256`` is its hash (nothing was edited); each
+    entry's ``previous_sha256`` / ``previous_entry_sha256`` are those of the previous entry
+    of its profile, null only in its first (nothing was deleted or moved); ``profiles``
+    names exactly the profiles of the history, and each agrees with its last entry
+    (``sequence``, ``protocol_sha256``, ``code_version``, and ``files`` hashing to its
+    ``files_sha256``, every per-file hash 64 lowercase hex digits).
+    """
+    path = str(path)
+    history, profiles = lock.get("history"), lock.get("profiles")
+    if not isinstance(history, list):
+        raise ProtocolError(path, "history", MALFORMED, "not a list of freezes")
+    if not isinstance(profiles, dict):
+        raise ProtocolError(path, "profiles", MALFORMED, "not a JSON object")
+    last: dict[str, tuple[int, dict[str, Any]]] = {}
+    sequence = 0
+    for i, entry in enumerate(history):
+        field = f"history[{i}]"
+        _check_shape(path, field, entry, _ENTRY_SHAPE)
+        if entry["sequence"] <= sequence:
+            raise ProtocolError(path, f"{field}.sequence", ALTERED,
+                                f"sequence {entry['sequence']} follows {sequence}: entries "
+                                f"were reordered or rewritten; {_RESTORE}")
+        sequence = entry["sequence"]
+        if entry["entry_sha256"] != entry_hash(entry):
+            raise ProtocolError(path, f"{field}.entry_sha256", ALTERED,
+                                f"the entry (sequence {sequence}) hashes to "
+                                f"{entry_hash(entry)}, not to its entry_sha256: it was "
+                                f"edited after it was written; {_RESTORE}")
+        profile = entry["profile"]
+        prior = last.get(profile)
+        want_entry = prior[1]["entry_sha256"] if prior else None
+        want_protocol = prior[1]["protocol_sha256"] if prior else None
+        where = (f"history[{prior[0]}] (sequence {prior[1]['sequence']})" if prior
+                 else "no earlier entry")
+        for key, want in (("previous_entry_sha256", want_entry),
+                          ("previous_sha256", want_protocol)):
+            if entry[key] != want:
+                raise ProtocolError(path, f"{field}.{key}", ALTERED,
+                                    f"profile {profile!r} sequence {sequence} chains to "
+                                    f"{entry[key]}, but its previous entry is {where} "
+                                    f"({want}): an entry of the profile was deleted or "
+                                    f"moved; {_RESTORE}")
+        last[profile] = (i, entry)
+    for name in sorted(set(profiles) | set(last)):
+        field = f"profiles.{name}"
+        if name not in profiles:
+            raise ProtocolError(path, field, ALTERED,
+                                f"the history freezes {name!r} but profiles has no entry")
+        if name not in last:
+            raise ProtocolError(path, field, ALTERED,
+                                f"{name!r} has no history entry (its preregistration and "
+                                f"deviations were deleted); {_RESTORE}")
+        frozen = profiles[name]
+        _check_shape(path, field, frozen, _PROFILE_SHAPE)
+        for rel, digest in frozen["files"].items():
+            if not _is_sha256(digest):
+                raise ProtocolError(path, f"{field}.files.{rel}", MALFORMED,
+                                    f"{digest!r} is not a SHA-256 (64 lowercase hex digits)")
+        i, entry = last[name]
+        for key in ("sequence", "protocol_sha256", "code_version"):
+            if frozen[key] != entry[key]:
+                raise ProtocolError(path, f"{field}.{key}", ALTERED,
+                                    f"{frozen[key]!r} differs from the last history entry "
+                                    f"of the profile, history[{i}] ({entry[key]!r})")
+        if files_hash(frozen["files"]) != entry["files_sha256"]:
+            raise ProtocolError(path, f"{field}.files", ALTERED,
+                                f"the per-file hashes hash to {files_hash(frozen['files'])}, "
+                                f"not to files_sha256 of history[{i}] "
+                                f"({entry['files_sha256']}); {_RESTORE}")
+
+
+def migrate_to_chain(lock: dict[str, Any], path: Path | str) -> dict[str, Any]:
+    """One-off migration (2026-12-17) of a lock written before the chain fields.
+
+    Adds ``previous_entry_sha256``, ``files_sha256`` and ``entry_sha256`` to every history
+    entry, in order, leaving every existing field as it is. ``files_sha256`` is the hash of
+    ``profiles[p].files`` for the last entry of each profile and null for earlier ones,
+    whose per-file maps the old lock did not keep. The result is checked whole
+    (:func:`check_lock`), so a history that did not chain by ``previous_sha256`` is refused
+    rather than sealed. Refused if an entry already has a chain field.
+    """
+    lock = json.loads(json.dumps(lock))
+    history = lock.get("history")
+    if not isinstance(history, list) or not isinstance(lock.get("profiles"), dict):
+        raise ProtocolError(str(path), "history", MALFORMED, "not a lock to migrate")
+    last_index = {e.get("profile"): i for i, e in enumerate(history) if isinstance(e, dict)}
+    previous: dict[str, str] = {}
+    for i, entry in enumerate(history):
+        present = [k for k in _CHAIN_FIELDS if isinstance(entry, dict) and k in entry]
+        if not isinstance(entry, dict) or present:
+            raise ProtocolError(str(path), f"history[{i}]", "lock already migrated",
+                                f"has {', '.join(present) or 'no object'}")
+        profile = entry.get("profile")
+        frozen = lock["profiles"].get(profile)
+        entry["previous_entry_sha256"] = previous.get(profile)
+        entry["files_sha256"] = (files_hash(frozen["files"]) if last_index[profile] == i
+                                 and isinstance(frozen, dict)
+                                 and isinstance(frozen.get("files"), dict) else None)
+        entry["entry_sha256"] = entry_hash(entry)
+        previous[profile] = entry["entry_sha256"]
+    check_lock(lock, path)
+    return lock
+
+
+def migrate_lock_file(path: Path) -> None:
+    """Rewrite the lock at ``path`` with :func:`migrate_to_chain` (run once per lock)."""
+    lock = lockfile.read(Path(path), _empty_lock, ("profiles", "history"), "lock")
+    lockfile.write(Path(path), migrate_to_chain(lock, path))
 
 
 def file_changes(frozen: dict[str, str], current: dict[str, str]) -> dict[str, list[str]]:
@@ -57,8 +249,10 @@ def freeze(root: Path = loader.PROTOCOL_DIR, profiles: list[str] | None = None,
            reason: str = "") -> list[dict[str, Any]]:
     """Validate and freeze ``profiles`` (all by default); return the new history entries.
 
-    Every profile is loaded and design-checked before anything is written, so an
-    invalid profile freezes nothing. A profile whose hash is unchanged is left alone.
+    Every profile is loaded and design-checked, and the existing lock checked whole
+    (:func:`check_lock`), before anything is written, so an invalid profile or an altered
+    deviation record freezes nothing. A profile whose hash is unchanged is left alone. A new
+    entry's sequence follows the highest in the lock and chains to the profile's last entry.
     """
     root = Path(root)
     names = profiles or loader.available_profiles(root)
@@ -73,13 +267,18 @@ def freeze(root: Path = loader.PROTOCOL_DIR, profiles: list[str] | None = None,
         previous = lock["profiles"].get(proto.profile)
         if previous and previous["protocol_sha256"] == proto.sha256:
             continue
-        sequence = len(lock["history"]) + 1
+        prior = next((e for e in reversed(lock["history"]) if e["profile"] == proto.profile),
+                     None)
+        sequence = max((e["sequence"] for e in lock["history"]), default=0) + 1
         entry = {"sequence": sequence, "profile": proto.profile,
                  "protocol_sha256": proto.sha256,
                  "previous_sha256": previous["protocol_sha256"] if previous else None,
+                 "previous_entry_sha256": prior["entry_sha256"] if prior else None,
+                 "files_sha256": files_hash(proto.file_hashes),
                  "changed": file_changes(previous["files"] if previous else {},
                                          proto.file_hashes),
                  "code_version": version, "frozen_at_utc": now, "reason": reason}
+        entry["entry_sha256"] = entry_hash(entry)
         lock["history"].append(entry)
         lock["profiles"][proto.profile] = {"protocol_sha256": proto.sha256,
                                            "files": proto.file_hashes,
@@ -88,12 +287,14 @@ def freeze(root: Path = loader.PROTOCOL_DIR, profiles: list[str] | None = None,
     lock["format"] = 1
     lock["canonical_form"] = CANONICAL_FORM
     if entries:
+        check_lock(lock, lock_path(root))
         lockfile.write(lock_path(root), lock)
     return entries
 
 
 def verify(proto: loader.Protocol) -> dict[str, Any]:
-    """Refuse a protocol that differs from its frozen version; return the lock entry."""
+    """Refuse a protocol that differs from its frozen version, or a lock whose deviation
+    record does not check (:func:`check_lock`); return the lock's profile entry."""
     path = str(lock_path(proto.root))
     lock = read_lock(proto.root)
     entry = lock["profiles"].get(proto.profile)
@@ -146,7 +347,11 @@ def refresh_stamp(proto: loader.Protocol, path: Path) -> bool:
     return True
 
 
+def profile_history(root: Path, profile: str) -> list[dict[str, Any]]:
+    """Every freeze of ``profile``, oldest first (empty if it was never frozen)."""
+    return [e for e in read_lock(root)["history"] if e["profile"] == profile]
+
+
 def deviations(root: Path, profile: str) -> list[dict[str, Any]]:
     """Every freeze of ``profile`` after its first (the preregistration)."""
-    history = [e for e in read_lock(root)["history"] if e["profile"] == profile]
-    return history[1:]
+    return profile_history(root, profile)[1:]
