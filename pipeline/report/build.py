@@ -45,8 +45,11 @@ TABLES, FIGURES = _relative(layout.REPORT_TABLES), _relative(layout.REPORT_FIGUR
 def provenance_rows(protocol) -> pd.DataFrame:
     """Protocol hash, the freeze it matches, the code at freeze and now, package versions."""
     entry = freeze.verify(protocol)
-    frozen = next(e for e in freeze.read_lock(protocol.root)["history"]
-                  if e["sequence"] == entry["sequence"])
+    frozen = next((e for e in freeze.profile_history(protocol.root, protocol.profile)
+                   if e["sequence"] == entry["sequence"]), None)
+    if frozen is None:  # verify refuses such a lock; never a StopIteration here
+        frozen = {"sequence": entry["sequence"], "frozen_at_utc": "-", "reason": "",
+                  "code_version": entry.get("code_version", "-")}
     packages = {**provenance.package_versions(), "matplotlib": metadata.version("matplotlib")}
     return pd.DataFrame([
         ("protocol profile", protocol.profile),

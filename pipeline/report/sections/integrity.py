@@ -4,7 +4,8 @@ gates; docs/protocol.md, freezing).
 Incomplete runs (crash, NaN, timeout) are kept and count as endpoint failures; records
 failing the ballistic time-base check (run table ``timebase_ok`` false) are excluded
 from every contrast (paper Sec. IV). Deviations are the re-freezes of the profile after
-its preregistration (``pipeline.protocol.freeze.deviations``).
+its preregistration (``pipeline.protocol.freeze.deviations``), read from a lock whose
+history ``freeze.read_lock`` has checked as an intact chain (docs/protocol.md, freezing).
 """
 
 import pandas as pd
@@ -25,10 +26,16 @@ def run_summary(study_id: str, runs: pd.DataFrame) -> pd.DataFrame:
                                          "timebase_excluded"]]
 
 
+DEVIATION_COLUMNS = ["sequence", "frozen_at_utc", "previous_sha256", "protocol_sha256",
+                     "changed", "reason"]
+
+
 def deviation_rows(protocol) -> pd.DataFrame:
-    """Every re-freeze of the profile: sequence, time, hashes, changed files, reason."""
+    """Every re-freeze of the profile: sequence, time, hashes, changed files, reason (no
+    rows, with these columns, if the profile was frozen once)."""
     return pd.DataFrame([
         {"sequence": d["sequence"], "frozen_at_utc": d["frozen_at_utc"],
          "previous_sha256": d["previous_sha256"], "protocol_sha256": d["protocol_sha256"],
          "changed": freeze.describe_changes(d["changed"]), "reason": d["reason"]}
-        for d in freeze.deviations(protocol.root, protocol.profile)])
+        for d in freeze.deviations(protocol.root, protocol.profile)],
+        columns=DEVIATION_COLUMNS)
