@@ -1,6 +1,7 @@
 """Preregistration lock: canonical hash, freeze, refusal of edits, deviation history."""
 
 import json
+import shutil
 
 import pytest
 
@@ -9,7 +10,7 @@ from pipeline.protocol import freeze
 from pipeline.protocol.canonical import canonical_json, sha256_of
 from pipeline.protocol.errors import ProtocolError
 
-from .conftest import REPOSITORY_PROFILES, edit_yaml, repository_protocol
+from .conftest import REPOSITORY_PROFILES, copy_protocol, edit_yaml, repository_protocol
 
 
 def test_committed_lock_matches_committed_protocol():
@@ -107,3 +108,194 @@ def test_stamp_is_rewritten_only_when_the_hash_changes(protocol_dir, tmp_path):
     edited = protocol.load("ci", protocol_dir)
     assert freeze.refresh_stamp(edited, stamp)
     assert json.loads(stamp.read_text())["protocol_sha256"] == edited.sha256
+
+
+# The deviation record: an append-only hash chain per profile, checked at every read.
+
+CHAIN_FIELDS = ("entry_sha256", "previous_entry_sha256", "files_sha256")
+
+
+def _lock(directory):
+    return json.loads((directory / "prereg.lock").read_text())
+
+
+def _write_lock(directory, lock):
+    (directory / "prereg.lock").write_text(json.dumps(lock, indent=2, sort_keys=True) + "\n")
+
+
+def _make_history(directory):
+    """Freeze every profile (history[0..2]: ci, default, full), then re-freeze ci twice
+    after an edit each (history[3], history[4]): ci has a first, a middle and a last entry."""
+    freeze.freeze(directory)
+    study = directory / "studies" / "ci_static.yaml"
+    edit_yaml(study, lambda d: d.update(timeout_s=9.0))
+    freeze.freeze(directory, ["ci"], reason="longer settle")
+    edit_yaml(study, lambda d: d.update(seed=5))
+    freeze.freeze(directory, ["ci"], reason="new seed")
+    lock = _lock(directory)
+    assert [(e["sequence"], e["profile"]) for e in lock["history"]] == \
+        [(1, "ci"), (2, "default"), (3, "full"), (4, "ci"), (5, "ci")]
+    return lock
+
+
+@pytest.fixture(scope="module")
+def _history_source(tmp_path_factory):
+    """A protocol directory with :func:`_make_history` done, built once per worker."""
+    directory = copy_protocol(tmp_path_factory.mktemp("history"))
+    _make_history(directory)
+    return directory
+
+
+@pytest.fixture
+def history_dir(protocol_dir, _history_source):
+    """``protocol_dir`` holding the files and lock of :func:`_make_history`."""
+    shutil.copytree(_history_source, protocol_dir, dirs_exist_ok=True)
+    return protocol_dir
+
+
+def _rehash(entry):
+    entry["entry_sha256"] = freeze.entry_hash(entry)
+
+
+def _swap(history, i, j):
+    history[i], history[j] = history[j], history[i]
+
+
+def _swap_renumbered(history, i, j):
+    _swap(history, i, j)
+    history[i]["sequence"], history[j]["sequence"] = \
+        history[j]["sequence"], history[i]["sequence"]
+
+
+TAMPERINGS = {
+    "delete first entry of ci": (lambda lk: lk["history"].pop(0),
+                                 "history[2].previous_entry_sha256"),
+    "delete middle entry of ci": (lambda lk: lk["history"].pop(3),
+                                  "history[3].previous_entry_sha256"),
+    "delete last entry of ci": (lambda lk: lk["history"].pop(4), "profiles.ci.sequence"),
+    "delete every entry of ci": (lambda lk: lk.update(history=lk["history"][1:3]),
+                                 "profiles.ci"),
+    "delete another profile's entry": (lambda lk: lk["history"].pop(1), "profiles.default"),
+    "reorder across profiles": (lambda lk: _swap(lk["history"], 2, 3), "history[3].sequence"),
+    "reorder within ci": (lambda lk: _swap(lk["history"], 3, 4),
+                          "history[3].previous_entry_sha256"),
+    "reorder and renumber": (lambda lk: _swap_renumbered(lk["history"], 3, 4),
+                             "history[3].entry_sha256"),
+    "edit a reason": (lambda lk: lk["history"][3].update(reason="rewritten"),
+                      "history[3].entry_sha256"),
+    "edit a protocol hash": (lambda lk: lk["history"][3].update(protocol_sha256="0" * 64),
+                             "history[3].entry_sha256"),
+    "edit a reason and rehash the entry": (
+        lambda lk: (lk["history"][3].update(reason="rewritten"), _rehash(lk["history"][3])),
+        "history[4].previous_entry_sha256"),
+    "garble a per-file hash": (
+        lambda lk: lk["profiles"]["ci"]["files"].update({"gates.yaml": "not-a-hash"}),
+        "profiles.ci.files.gates.yaml"),
+    "replace a per-file hash": (
+        lambda lk: lk["profiles"]["ci"]["files"].update({"gates.yaml": "0" * 64}),
+        "profiles.ci.files"),
+    "drop history": (lambda lk: lk.pop("history"), "history"),
+    "history not a list": (lambda lk: lk.update(history={}), "history"),
+    "profiles disagree on the hash": (
+        lambda lk: lk["profiles"]["ci"].update(
+            protocol_sha256=lk["profiles"]["default"]["protocol_sha256"]),
+        "profiles.ci.protocol_sha256"),
+    "profiles disagree on the sequence": (lambda lk: lk["profiles"]["ci"].update(sequence=4),
+                                          "profiles.ci.sequence"),
+    "drop a profile entry": (lambda lk: lk["profiles"].pop("ci"), "profiles.ci"),
+    "drop a chain field": (lambda lk: lk["history"][0].pop("entry_sha256"),
+                           "history[0].entry_sha256"),
+}
+
+
+@pytest.mark.parametrize("kind", sorted(TAMPERINGS))
+def test_altered_deviation_record_is_refused_naming_lock_and_field(history_dir, kind):
+    lock = _lock(history_dir)
+    freeze.verify(protocol.load("ci", history_dir))
+    tamper, field = TAMPERINGS[kind]
+    tamper(lock)
+    _write_lock(history_dir, lock)
+    with pytest.raises(ProtocolError) as info:
+        freeze.verify(protocol.load("ci", history_dir))
+    assert info.value.file == str(history_dir / "prereg.lock")
+    assert info.value.field == field
+
+
+def test_freeze_refuses_an_altered_record_and_writes_nothing(protocol_dir):
+    lock = _make_history(protocol_dir)
+    lock["history"].pop(3)
+    _write_lock(protocol_dir, lock)
+    before = (protocol_dir / "prereg.lock").read_bytes()
+    edit_yaml(protocol_dir / "studies" / "ci_static.yaml", lambda d: d.update(seed=6))
+    with pytest.raises(ProtocolError, match="deviation record altered"):
+        freeze.freeze(protocol_dir, ["ci"])
+    assert (protocol_dir / "prereg.lock").read_bytes() == before
+
+
+def test_clean_refreeze_chains_and_verifies(protocol_dir):
+    lock = _make_history(protocol_dir)
+    first, middle, last = (lock["history"][i] for i in (0, 3, 4))
+    assert first["previous_entry_sha256"] is None and first["previous_sha256"] is None
+    assert middle["previous_entry_sha256"] == first["entry_sha256"]
+    assert last["previous_entry_sha256"] == middle["entry_sha256"]
+    assert last["previous_sha256"] == middle["protocol_sha256"]
+    assert all(e["entry_sha256"] == freeze.entry_hash(e) for e in lock["history"])
+    assert last["files_sha256"] == freeze.files_hash(lock["profiles"]["ci"]["files"])
+    assert lock["history"][1]["previous_entry_sha256"] is None  # default chains on its own
+    ci = protocol.load("ci", protocol_dir)
+    assert freeze.verify(ci)["sequence"] == 5
+    assert [d["reason"] for d in freeze.deviations(protocol_dir, "ci")] == \
+        ["longer settle", "new seed"]
+    freeze.verify(protocol.load("default", protocol_dir))
+
+
+def test_new_sequence_follows_the_highest_despite_gaps(protocol_dir):
+    """The repository's ci lock has sequences 1, 4, ..., 19: a re-freeze is 20, not 8."""
+    (protocol_dir / "prereg.lock").write_bytes(
+        (repository_protocol("ci") / "prereg.lock").read_bytes())
+    freeze.verify(protocol.load("ci", protocol_dir))
+    edit_yaml(protocol_dir / "studies" / "ci_static.yaml", lambda d: d.update(seed=7))
+    (entry,) = freeze.freeze(protocol_dir, ["ci"], reason="r")
+    assert entry["sequence"] == 20
+    assert entry["previous_entry_sha256"] == _lock(repository_protocol("ci"))[
+        "history"][-1]["entry_sha256"]
+    freeze.verify(protocol.load("ci", protocol_dir))
+
+
+def _legacy(lock):
+    """``lock`` as written before the chain fields."""
+    return {**lock, "history": [{k: v for k, v in e.items() if k not in CHAIN_FIELDS}
+                                for e in lock["history"]]}
+
+
+@pytest.mark.parametrize("profile", ["ci", "default"])
+def test_repository_locks_are_the_migration_of_their_legacy_form(profile):
+    """Migration added the chain fields and changed nothing else, and the result checks."""
+    path = repository_protocol(profile) / "prereg.lock"
+    committed = json.loads(path.read_text())
+    freeze.check_lock(committed, path)
+    assert freeze.migrate_to_chain(_legacy(committed), path) == committed
+
+
+def test_migration_refuses_a_broken_or_migrated_lock(protocol_dir):
+    lock = _make_history(protocol_dir)
+    path = protocol_dir / "prereg.lock"
+    with pytest.raises(ProtocolError, match="already migrated"):
+        freeze.migrate_to_chain(lock, path)
+    migrated = freeze.migrate_to_chain(_legacy(lock), path)
+    assert [e["files_sha256"] is None for e in migrated["history"]] == \
+        [True, False, False, True, False]
+    freeze.check_lock(migrated, path)
+    broken = _legacy(lock)
+    broken["history"].pop(3)
+    with pytest.raises(ProtocolError) as info:
+        freeze.migrate_to_chain(broken, path)
+    assert info.value.field == "history[3].previous_sha256"
+
+
+def test_migrate_lock_file_rewrites_a_legacy_lock_that_then_verifies(protocol_dir):
+    _write_lock(protocol_dir, _legacy(_make_history(protocol_dir)))
+    with pytest.raises(ProtocolError, match="lock field missing"):
+        freeze.verify(protocol.load("ci", protocol_dir))
+    freeze.migrate_lock_file(protocol_dir / "prereg.lock")
+    freeze.verify(protocol.load("ci", protocol_dir))
