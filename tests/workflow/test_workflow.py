@@ -332,7 +332,7 @@ def test_changed_calibration_table_reruns_only_the_selector_study_and_audit(ci_r
     # the report (downstream of every study) is rewritten as a whole
     assert Path(layout.REPORT) in changed
     replays = [replays_mod.path_of(e) for e in replays_mod.entries(_protocol(workdir))
-               if e["study"] == "ci_selector"]
+               if e.study == "ci_selector"]
     assert replays
     # and the calibration's perturbation and branch-fidelity audits, query stages over its
     # tables; ci_gate's DART-S arm embeds the calmap too (its gate table is built from the
