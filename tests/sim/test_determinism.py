@@ -14,7 +14,7 @@ from tests.sim.conftest import jump_spec
 
 ROOT = Path(__file__).resolve().parents[2]
 RUN_SPEC = jump_spec(speed=12.0, action="static", airborne="dart",
-                 nuisance={"friction_scale": 0.97, "entry_speed_offset_mps": 0.03})
+                     nuisance={"friction_scale": 0.97, "entry_speed_offset_mps": 0.03})
 
 
 def test_identical_in_process_and_across_reset():

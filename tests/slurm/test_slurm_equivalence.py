@@ -33,9 +33,9 @@ SLURM_ARGS = ["--executor", "slurm", "--workflow-profile", "workflow/profiles/sl
               "--slurm-no-account", "--slurm-keep-successful-logs",
               "--group-components", f"sessions_{{study}}={PER_JOB}",
               "--latency-wait", "5", "--jobs", "4", "--cores", "2",
-              "--config", "protocol_profile=ci"]
+              "--config", "protocol_profile=ci", "protocol_dir=tests/protocol"]
 LOCAL_ARGS = ["--workflow-profile", "workflow/profiles/default", "--cores", "2",
-              "--config", "protocol_profile=ci"]
+              "--config", "protocol_profile=ci", "protocol_dir=tests/protocol"]
 TIMEOUT_S = 600
 
 
