@@ -48,6 +48,7 @@ from pipeline.protocol.errors import ProtocolError
 from pipeline.replays import strips
 from pipeline.sessions import spec
 from pipeline.tables import decisions, effects, runs
+from provenance import ProvenanceError
 
 
 def cmd_freeze(args) -> None:
@@ -156,6 +157,9 @@ def main(argv: list[str] | None = None) -> int:
                                               stage2_lock=args.stage2_lock))
     except ProtocolError as exc:
         print(f"error: {exc}", file=sys.stderr)
+        return 2
+    except ProvenanceError as exc:
+        print(f"error: {exc} (read by `python -m pipeline {args.command}`)", file=sys.stderr)
         return 2
     return 0
 

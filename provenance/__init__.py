@@ -1,29 +1,40 @@
 """Provenance of every output: Parquet tables written atomically with a JSON provenance
-dict in their Arrow schema metadata (``parquet``, re-exported here), used by the
-simulator's sessions and by every pipeline stage alike."""
+dict and the content hash of their own records in their Arrow schema metadata, read back
+verified (``parquet``, re-exported here); content hashes of records (``digest``). Used by
+the simulator's sessions and by every pipeline stage alike."""
 
 from provenance.parquet import (
+    CONTENT_KEY,
     METADATA_KEY,
     PACKAGES,
     REPO_DIR,
+    ProvenanceError,
     atomic_write_bytes,
     code_version,
     make,
     package_versions,
+    read_frame,
     read_provenance,
+    read_table,
     write_json,
     write_table,
+    written_content_sha256,
 )
 
 __all__ = [
+    "CONTENT_KEY",
     "METADATA_KEY",
     "PACKAGES",
     "REPO_DIR",
+    "ProvenanceError",
     "atomic_write_bytes",
     "code_version",
     "make",
     "package_versions",
+    "read_frame",
     "read_provenance",
+    "read_table",
     "write_json",
     "write_table",
+    "written_content_sha256",
 ]

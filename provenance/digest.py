@@ -16,14 +16,21 @@ import pyarrow as pa
 import pyarrow.parquet as pq
 
 
-def table_sha256(path: Path) -> str:
-    """SHA-256 of the Arrow IPC stream of the table at ``path`` with its schema metadata
-    removed and its chunks combined (a canonical byte form of the records)."""
-    table = pq.read_table(path).replace_schema_metadata(None).combine_chunks()
+def arrow_sha256(table: pa.Table) -> str:
+    """SHA-256 of the Arrow IPC stream of ``table`` with its schema metadata removed and its
+    chunks combined. The byte form depends on how the arrays' buffers were built, so it is
+    taken of tables as the pinned pyarrow reads them from Parquet (``table_sha256``; the
+    writer hashes its table read back, ``provenance.write_table``)."""
+    table = table.replace_schema_metadata(None).combine_chunks()
     sink = pa.BufferOutputStream()
     with pa.ipc.new_stream(sink, table.schema) as writer:
         writer.write_table(table)
     return hashlib.sha256(sink.getvalue().to_pybytes()).hexdigest()
+
+
+def table_sha256(path: Path) -> str:
+    """The content hash of the Parquet table at ``path`` (``arrow_sha256`` of it as read)."""
+    return arrow_sha256(pq.read_table(path))
 
 
 def spec_sha256(spec: dict[str, Any]) -> str:

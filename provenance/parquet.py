@@ -4,6 +4,11 @@ Key ``dart_s.provenance`` (docs/interfaces.md, provenance metadata) holds JSON w
 profile and hash, the code version (git commit and dirty flag), package versions and
 the seeds that produced the data. The simulator's sessions (``python -m sim``) and every
 pipeline stage write and read their tables through this one module.
+
+Every table records the content hash of its own records (``content_sha256``:
+``digest.arrow_sha256`` of the table as it reads back, metadata excluded), and
+``read_table`` refuses a file whose records no longer hash to it, or that does not parse,
+naming the file: an edited, truncated or replaced record is not used silently.
 """
 
 import json
@@ -20,14 +25,21 @@ import pandas as pd
 import pyarrow as pa
 import pyarrow.parquet as pq
 
+from provenance import digest
+
 METADATA_KEY = b"dart_s.provenance"
 PACKAGES = ("numpy", "scipy", "pandas", "pyarrow", "pybullet", "snakemake", "jsonschema",
             "pyyaml")
 REPO_DIR = Path(__file__).resolve().parent.parent
 
 
+CONTENT_KEY = "content_sha256"
+"""Provenance key of a table's own content hash."""
+
+
 class ProvenanceError(ValueError):
-    """A Parquet file whose provenance metadata is missing or not JSON, named by path."""
+    """A Parquet file that does not parse, has no (or no JSON) provenance metadata, or whose
+    records differ from the content hash its writer recorded; the message names the file."""
 
 
 def code_version(repo: Path = REPO_DIR) -> dict[str, Any]:
@@ -93,23 +105,64 @@ def write_json(path: Path, value: Any) -> None:
     atomic_write_bytes(Path(path), text.encode("utf-8"))
 
 
+def written_content_sha256(table: pa.Table) -> str:
+    """The content hash ``table`` will have once written: ``digest.arrow_sha256`` of it
+    written to Parquet in memory and read back (the form every reader hashes)."""
+    sink = pa.BufferOutputStream()
+    pq.write_table(table, sink)
+    return digest.arrow_sha256(pq.read_table(pa.BufferReader(sink.getvalue())))
+
+
 def write_table(frame: pd.DataFrame, path: Path, provenance: Mapping[str, Any]) -> None:
-    """Write ``frame`` as Parquet with ``provenance`` in its schema metadata, atomically."""
+    """Write ``frame`` as Parquet with ``provenance`` and its content hash in its schema
+    metadata, atomically."""
     table = pa.Table.from_pandas(frame, preserve_index=False)
+    record = {**provenance, CONTENT_KEY: written_content_sha256(table)}
     meta = dict(table.schema.metadata or {})
-    meta[METADATA_KEY] = json.dumps(dict(provenance), sort_keys=True).encode("utf-8")
+    meta[METADATA_KEY] = json.dumps(record, sort_keys=True).encode("utf-8")
     table = table.replace_schema_metadata(meta)
     _atomic_replace(Path(path), lambda tmp: pq.write_table(table, tmp))
 
 
-def read_provenance(path: Path) -> dict[str, Any]:
-    """The provenance dict of a Parquet file written by ``write_table``; ``ProvenanceError``
-    naming the file if it has none or it is not JSON."""
-    meta = pq.read_schema(path).metadata or {}
-    raw = meta.get(METADATA_KEY)
+def _provenance_in(meta: Mapping[bytes, bytes] | None, path: Path) -> dict[str, Any]:
+    raw = (meta or {}).get(METADATA_KEY)
     if raw is None:
         raise ProvenanceError(f"{path}: no provenance metadata ({METADATA_KEY.decode()})")
     try:
         return json.loads(raw)
     except ValueError as exc:
         raise ProvenanceError(f"{path}: provenance metadata is not JSON: {exc}") from exc
+
+
+def read_provenance(path: Path) -> dict[str, Any]:
+    """The provenance dict of a Parquet file written by ``write_table`` (records not
+    read); ``ProvenanceError`` naming the file if it does not parse or has none."""
+    try:
+        meta = pq.read_schema(path).metadata
+    except (OSError, pa.ArrowException) as exc:
+        raise ProvenanceError(f"{path}: not a readable Parquet file: {exc}") from exc
+    return _provenance_in(meta, path)
+
+
+def read_table(path: Path) -> tuple[pa.Table, dict[str, Any]]:
+    """The table at ``path`` and its provenance, its records verified against the content
+    hash its writer recorded; ``ProvenanceError`` naming the file otherwise."""
+    try:
+        table = pq.read_table(path)
+    except (OSError, pa.ArrowException) as exc:
+        raise ProvenanceError(f"{path}: not a readable Parquet file: {exc}") from exc
+    prov = _provenance_in(table.schema.metadata, path)
+    recorded = prov.get(CONTENT_KEY)
+    if recorded is None:
+        raise ProvenanceError(f"{path}: no content hash recorded ({CONTENT_KEY})")
+    found = digest.arrow_sha256(table)
+    if found != recorded:
+        raise ProvenanceError(f"{path}: content hash differs from the one recorded by its "
+                              f"writer ({CONTENT_KEY} {recorded}, records now hash to {found})")
+    return table, prov
+
+
+def read_frame(path: Path) -> tuple[pd.DataFrame, dict[str, Any]]:
+    """``read_table`` as a pandas DataFrame."""
+    table, prov = read_table(path)
+    return table.to_pandas(), prov

@@ -6,13 +6,11 @@ is specified (paper Sec. V; docs/protocol.md, located conditions)."""
 import json
 from pathlib import Path
 
-import pyarrow.parquet as pq
-
 import provenance
 from pipeline.boundary import stage2
 from pipeline.boundary.selection import Selection, select
 from pipeline.protocol.errors import ProtocolError
-from pipeline.tables.runs import check_same_protocol, inherited_provenance
+from pipeline.tables.runs import inherited_provenance, input_hashes, read_input
 
 
 def write_stage1(protocol, study_id: str, runs_path: Path, out: Path,
@@ -22,8 +20,7 @@ def write_stage1(protocol, study_id: str, runs_path: Path, out: Path,
         raise ProtocolError(protocol.path(f"studies/{study_id}.yaml"), "boundary",
                             "not a boundary study", f"'{study_id}' has no boundary block")
     block = protocol.studies[study_id].boundary
-    prov = check_same_protocol(Path(runs_path), protocol)
-    runs = pq.read_table(runs_path).to_pandas()
+    runs, prov = read_input(Path(runs_path), protocol)
     selection = select(protocol, study_id, runs)
     table = selection.table.copy()
     chosen = selection.chosen["condition"] if selection.found else None
@@ -33,6 +30,7 @@ def write_stage1(protocol, study_id: str, runs_path: Path, out: Path,
                           stage1_sha256, selection)
     provenance.write_table(table, out, provenance.make(
         protocol, study=study_id, **inherited_provenance(prov), stage1_sha256=stage1_sha256,
+        inputs=input_hashes([(runs_path, prov)]),
         baseline_arm=block.baseline_arm, treatment_arm=block.treatment_arm,
         endpoint=block.endpoint, selection=json.loads(
             json.dumps(selection.as_record(), default=stage2.json_safe))))

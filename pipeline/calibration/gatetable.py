@@ -26,12 +26,11 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import pandas as pd
-import pyarrow.parquet as pq
 
 import provenance
 from pipeline.calibration import selector_tables
 from pipeline.protocol.errors import ProtocolError
-from pipeline.tables.runs import check_same_protocol, inherited_provenance
+from pipeline.tables.runs import inherited_provenance, input_hashes, read_input
 
 TABLE = "gate"
 """Name of the table (``results/<calibration study>/gate.parquet``)."""
@@ -113,13 +112,13 @@ def write_gate_table(protocol, study_id: str, runs_path: Path, out: Path) -> Non
         raise ProtocolError(protocol.path(f"studies/{study_id}.yaml"), "calibration.gate_rule",
                             "no gate rule", f"'{study_id}' is not a calibration study with "
                             "a gate_rule block")
-    prov = check_same_protocol(Path(runs_path), protocol)
-    runs, excluded = selector_tables.calibration_runs(protocol, study_id,
-                                                      pq.read_table(runs_path).to_pandas())
+    records, prov = read_input(Path(runs_path), protocol)
+    runs, excluded = selector_tables.calibration_runs(protocol, study_id, records)
     block = protocol.studies[study_id].calibration
     frame = build(runs, GateRule.from_protocol(block.gate_rule))
     provenance.write_table(frame, out, provenance.make(
         protocol, study=study_id, **inherited_provenance(prov), table=TABLE,
+        inputs=input_hashes([(runs_path, prov)]),
         table_sha256=selector_tables.digest(frame), runs_used=len(runs),
         runs_excluded_timebase=excluded, gate_rule=block.gate_rule,
         profile_classes=block.profile_classes))

@@ -16,13 +16,12 @@ from typing import Any
 
 import numpy as np
 import pandas as pd
-import pyarrow.parquet as pq
 
 import provenance
 from pipeline.protocol.canonical import sha256_of
 from pipeline.protocol.errors import ProtocolError
 from pipeline.protocol.points import POINT_COLUMNS, calibration_points
-from pipeline.tables.runs import check_same_protocol, inherited_provenance
+from pipeline.tables.runs import inherited_provenance, input_hashes, read_input
 
 TABLES = ("calmap", "outcome", "baseline")
 """The tables a calibration study yields, in build order."""
@@ -86,11 +85,12 @@ def write_tables(protocol, study_id: str, runs_path: Path, outs: Mapping[str, Pa
     if study_id not in protocol.calibration_studies:
         raise ProtocolError(protocol.path(f"studies/{study_id}.yaml"), "calibration",
                             "not a calibration study", f"'{study_id}'")
-    prov = check_same_protocol(Path(runs_path), protocol)
-    runs, excluded = calibration_runs(protocol, study_id, pq.read_table(runs_path).to_pandas())
+    frame, prov = read_input(Path(runs_path), protocol)
+    runs, excluded = calibration_runs(protocol, study_id, frame)
     for table in TABLES:
         frame = build(protocol, study_id, runs, table)
         provenance.write_table(frame, outs[table], provenance.make(
             protocol, study=study_id, **inherited_provenance(prov), table=table,
+            inputs=input_hashes([(runs_path, prov)]),
             table_sha256=digest(frame), runs_used=len(runs), runs_excluded_timebase=excluded,
             **protocol.studies[study_id].calibration.as_record()))

@@ -11,8 +11,6 @@ import json
 import math
 from pathlib import Path
 
-import pandas as pd
-
 from pipeline import layout, tables
 from pipeline.protocol.errors import ProtocolError
 from pipeline.protocol.model import Replay
@@ -68,8 +66,7 @@ def render(protocol, entry: Replay, spec_path: Path, runs_path: Path, out: Path)
         raise ProtocolError(str(spec_path), "provenance.protocol_sha256",
                             "spec made under another protocol",
                             f"{found} != frozen {protocol.sha256}")
-    tables.check_same_protocol(Path(runs_path), protocol)
-    table = pd.read_parquet(runs_path)
+    table, _ = tables.read_input(Path(runs_path), protocol)
     nuisance = (spec.get("session") or {}).get("nuisance")
     runs = {r["meta"]["arm"]: r for r in spec["runs"] if r["meta"]["pair"] == entry.pair}
     rows, drawn = [], []

@@ -19,7 +19,7 @@ from pipeline import boundary, layout
 from pipeline.calibration import gatetable
 from pipeline.protocol import design, freeze
 from pipeline.protocol import located as located_mod
-from pipeline.report import inputs
+from pipeline.report import chain, inputs
 from pipeline.report.render import figures, html, latex, markdown
 from pipeline.report.render.document import Block, Figure, Heading, Table, Text
 from pipeline.report.sections import ablation as ablation_mod
@@ -39,11 +39,13 @@ def _relative(path: str) -> Path:
 
 
 MD, HTML = _relative(layout.REPORT), _relative(layout.REPORT_HTML)
+RECORDS = _relative(layout.REPORT_RECORDS)
 TABLES, FIGURES = _relative(layout.REPORT_TABLES), _relative(layout.REPORT_FIGURES)
 
 
-def provenance_rows(protocol) -> pd.DataFrame:
-    """Protocol hash, the freeze it matches, the code at freeze and now, package versions."""
+def provenance_rows(protocol, result: chain.ResultChain) -> pd.DataFrame:
+    """Protocol hash, the freeze it matches, the root hash of the verified result set, the
+    code at freeze and now, package versions."""
     entry = freeze.verify(protocol)
     frozen = next((e for e in freeze.profile_history(protocol.root, protocol.profile)
                    if e["sequence"] == entry["sequence"]), None)
@@ -54,6 +56,8 @@ def provenance_rows(protocol) -> pd.DataFrame:
     return pd.DataFrame([
         ("protocol profile", protocol.profile),
         ("protocol sha256", protocol.sha256),
+        ("result set (tables, root sha256)",
+         f"{len(result.files)} tables, {result.root_sha256} ({RECORDS.as_posix()})"),
         ("frozen (lock sequence, UTC, reason)",
          f"{frozen['sequence']}, {frozen['frozen_at_utc']}, {frozen['reason'] or '-'}"),
         ("code at freeze", frozen["code_version"]),
@@ -159,8 +163,12 @@ def boundary_blocks(protocol, scans: dict[str, pd.DataFrame], table) -> list[Blo
 
 
 def document(protocol, out: Path) -> list[Block]:
-    """Every block of the report; writes the LaTeX tables and figures under ``out``."""
+    """Every block of the report; writes the LaTeX tables and figures under ``out``, and
+    the verified result set at ``out``/records.json."""
     claims.check_references(protocol)
+    result = chain.verify(protocol)
+    provenance.write_json(Path(out) / RECORDS, {"root_sha256": result.root_sha256,
+                                                "files": result.files})
     studies = inputs.load_studies(protocol)
     cross_study = inputs.load_cross_study(protocol)
     effects = inputs.all_effects(studies, cross_study)
@@ -176,7 +184,7 @@ def document(protocol, out: Path) -> list[Block]:
 
     blocks: list[Block] = [Heading(1, f"DART-S reproduction report: profile "
                                       f"`{protocol.profile}`"),
-                           Heading(2, "Provenance"), Table(provenance_rows(protocol))]
+                           Heading(2, "Provenance"), Table(provenance_rows(protocol, result))]
     deviations = integrity.deviation_rows(protocol)
     blocks += [Heading(2, "Deviations from the preregistration"),
                table(deviations, "deviations", f"{len(deviations)} re-freeze(s) of the "

@@ -10,7 +10,6 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import pandas as pd
-import pyarrow.parquet as pq
 
 from pipeline import layout, tables
 from pipeline.calibration import gatetable
@@ -30,9 +29,9 @@ class StudyData:
 
 
 def read_checked(path: Path, protocol) -> pd.DataFrame:
-    """A Parquet file as a DataFrame, refused if made under another protocol hash."""
-    tables.check_same_protocol(Path(path), protocol)
-    return pq.read_table(path).to_pandas()
+    """A Parquet file as a DataFrame, its records verified against its content hash and
+    refused if made under another protocol hash (``pipeline.tables.read_input``)."""
+    return tables.read_input(Path(path), protocol)[0]
 
 
 def load_studies(protocol) -> dict[str, StudyData]:
@@ -51,8 +50,7 @@ def load_boundary(protocol) -> dict[str, pd.DataFrame]:
     out = {}
     for study_id in protocol.boundary_studies:
         path = Path(layout.STUDY_BOUNDARY.format(study=study_id))
-        prov = tables.check_same_protocol(path, protocol)
-        frame = pq.read_table(path).to_pandas()
+        frame, prov = tables.read_input(path, protocol)
         frame.attrs["selection"] = prov["selection"]
         frame.attrs["arms"] = (prov["baseline_arm"], prov["treatment_arm"])
         frame.attrs["endpoint"] = prov["endpoint"]
@@ -75,8 +73,9 @@ def load_decisions(protocol) -> dict[str, SelectorDecisions]:
     for study_id in protocol.selector_studies:
         paths = [layout.STUDY_RUNS.format(study=study_id),
                  layout.STUDY_DECISIONS.format(study=study_id)]
-        prov = {p: tables.check_same_protocol(Path(p), protocol) for p in paths}
-        out[study_id] = SelectorDecisions(pq.read_table(paths[1]).to_pandas(), prov)
+        read = {p: tables.read_input(Path(p), protocol) for p in paths}
+        out[study_id] = SelectorDecisions(read[paths[1]][0],
+                                          {p: prov for p, (_, prov) in read.items()})
     return out
 
 
@@ -122,8 +121,8 @@ def _load_audits(protocol, study_ids: list[str], template: str) -> dict[str, Que
     out = {}
     for study_id in study_ids:
         path = Path(template.format(study=study_id))
-        prov = tables.check_same_protocol(path, protocol)
-        out[study_id] = QueryAudit(pq.read_table(path).to_pandas(), prov)
+        frame, prov = tables.read_input(path, protocol)
+        out[study_id] = QueryAudit(frame, prov)
     return out
 
 
@@ -165,8 +164,8 @@ def traces(protocol, study_id: str, condition: str, session: int,
     """The traces of ``run_ids`` from one session's trace Parquet, by run id."""
     path = Path(layout.SESSION_TRACE.format(study=study_id, condition=condition,
                                             session=session))
-    tables.check_same_protocol(path, protocol)
-    frame = pq.read_table(path, filters=[("run_id", "in", list(run_ids))]).to_pandas()
+    frame, _ = tables.read_input(path, protocol)
+    frame = frame[frame["run_id"].isin(list(run_ids))]
     return {rid: t.drop(columns="run_id").reset_index(drop=True)
             for rid, t in frame.groupby("run_id", sort=False)}
 

@@ -13,8 +13,6 @@ output downstream of it.
 from pathlib import Path
 from typing import Any
 
-import pyarrow.parquet as pq
-
 from pipeline import calibration, layout, tables
 from pipeline.calibration import gatetable
 from pipeline.protocol.errors import ProtocolError
@@ -52,8 +50,7 @@ def load_tables(protocol, calibration_id: str,
     rows, hashes = {}, {}
     for table in names:
         path = Path(table_path(calibration_id, table))
-        tables.check_same_protocol(path, protocol)
-        frame = pq.read_table(path).to_pandas()
+        frame, _ = tables.read_input(path, protocol)
         rows[table] = calibration.records(frame)
         hashes[table] = calibration.digest(frame)
     return rows, {"study": calibration_id, "sha256": hashes}

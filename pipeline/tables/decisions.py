@@ -3,11 +3,9 @@ per DART-S selector request in its run table (docs/selector.md, decision record)
 
 from pathlib import Path
 
-import pyarrow.parquet as pq
-
 import provenance
 from pipeline.protocol.errors import ProtocolError
-from pipeline.tables.runs import check_same_protocol, inherited_provenance
+from pipeline.tables.runs import inherited_provenance, input_hashes, read_input
 
 
 def write_decisions(protocol, study_id: str, runs_path: Path, out: Path) -> None:
@@ -17,7 +15,7 @@ def write_decisions(protocol, study_id: str, runs_path: Path, out: Path) -> None
     if study_id not in protocol.selector_studies:
         raise ProtocolError(protocol.path(f"studies/{study_id}.yaml"), "calibrated_by",
                             "not a selector study", f"'{study_id}' has no selector arm")
-    prov = check_same_protocol(Path(runs_path), protocol)
-    frame = decision_table(pq.read_table(runs_path).to_pandas())
-    provenance.write_table(frame, out, provenance.make(protocol, study=study_id,
-                                                       **inherited_provenance(prov)))
+    runs, prov = read_input(Path(runs_path), protocol)
+    provenance.write_table(decision_table(runs), out, provenance.make(
+        protocol, study=study_id, **inherited_provenance(prov),
+        inputs=input_hashes([(runs_path, prov)])))

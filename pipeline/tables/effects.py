@@ -10,12 +10,16 @@ from pathlib import Path
 from typing import Any
 
 import pandas as pd
-import pyarrow.parquet as pq
 
 import provenance
 from pipeline.protocol import located
 from pipeline.protocol.errors import ProtocolError
-from pipeline.tables.runs import check_same_protocol, inherited_provenance, located_provenance
+from pipeline.tables.runs import (
+    inherited_provenance,
+    input_hashes,
+    located_provenance,
+    read_input,
+)
 
 EMPTY_EFFECTS_COLUMNS = ("id", "family", "status", "condition", "arm_a", "arm_b", "endpoint",
                          "alternative")
@@ -73,11 +77,11 @@ def not_run_contrasts(protocol, study_id: str, specs: list[dict]) -> dict[str, s
 
 def write_effects(protocol, study_id: str, runs_path: Path, out: Path) -> None:
     """The job of rule ``effects``: a study's effects table from its run table."""
-    prov = check_same_protocol(Path(runs_path), protocol)
-    runs = pq.read_table(runs_path).to_pandas()
+    runs, prov = read_input(Path(runs_path), protocol)
     effects = effects_table(protocol, study_id, runs)
     provenance.write_table(effects, out, provenance.make(
         protocol, study=study_id, **inherited_provenance(prov),
+        inputs=input_hashes([(runs_path, prov)]),
         **located_provenance(protocol, study_id),
         bootstrap=protocol.analysis["bootstrap"], alpha=protocol.analysis["alpha"]))
 
@@ -93,16 +97,17 @@ def write_cross_study_effects(protocol, family_id: str, runs_paths: list[Path],
                             f"'{family_id}' is not a cross-study family of profile "
                             f"'{protocol.profile}'")
     studies = protocol.families[family_id].studies
-    runs, seeds, calibrations = {}, {}, {}
+    runs, seeds, calibrations, read = {}, {}, {}, []
     for path in map(Path, runs_paths):
-        prov = check_same_protocol(path, protocol)
+        frame, prov = read_input(path, protocol)
+        read.append((path, prov))
         study = prov.get("study")
         if study not in studies or study in runs:
             raise ProtocolError(str(path), "dart_s.provenance.study",
                                 "not one run table per study of the family",
                                 f"study {study!r}; family '{family_id}' needs one run "
                                 f"table of each of {', '.join(studies)}")
-        runs[study] = pq.read_table(path).to_pandas()
+        runs[study] = frame
         seeds |= {f"{study}/{key}": seed for key, seed in prov["session_seeds"].items()}
         if "calibration" in prov:
             calibrations[study] = prov["calibration"]
@@ -114,4 +119,5 @@ def write_cross_study_effects(protocol, family_id: str, runs_paths: list[Path],
     extra: dict[str, Any] = {"calibration": calibrations} if calibrations else {}
     provenance.write_table(effects, out, provenance.make(
         protocol, family=family_id, studies=list(studies), session_seeds=seeds, **extra,
+        inputs=input_hashes(read),
         bootstrap=protocol.analysis["bootstrap"], alpha=protocol.analysis["alpha"]))

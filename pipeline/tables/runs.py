@@ -7,7 +7,6 @@ from pathlib import Path
 from typing import Any
 
 import pandas as pd
-import pyarrow.parquet as pq
 
 import provenance
 from analysis.endpoints import empty_trace_endpoints, run_endpoints
@@ -23,9 +22,11 @@ def endpoint_params(protocol) -> dict[str, Any]:
     return {**protocol.endpoints, "timebase_rtol": protocol.analysis["timebase_rtol"]}
 
 
-def check_same_protocol(path: Path, protocol) -> dict[str, Any]:
-    """Refuse an input whose provenance names another protocol hash; return it."""
-    prov = provenance.read_provenance(path)
+def check_same_protocol(path: Path, protocol, prov: dict[str, Any] | None = None
+                        ) -> dict[str, Any]:
+    """Refuse an input whose provenance (read from ``path`` unless given) names another
+    protocol hash; return the provenance."""
+    prov = provenance.read_provenance(path) if prov is None else prov
     found = prov.get("protocol_sha256")
     if found != protocol.sha256:
         raise ProtocolError(str(path), "dart_s.provenance.protocol_sha256",
@@ -33,6 +34,20 @@ def check_same_protocol(path: Path, protocol) -> dict[str, Any]:
                             f"{found} != frozen {protocol.sha256} (profile "
                             f"{protocol.profile}); rerun the session")
     return prov
+
+
+def read_input(path: Path, protocol) -> tuple[pd.DataFrame, dict[str, Any]]:
+    """An input table of a job and its provenance: its records verified against the content
+    hash its writer recorded (``provenance.read_table``), and refused if it was made under
+    another protocol."""
+    frame, prov = provenance.read_frame(Path(path))
+    return frame, check_same_protocol(Path(path), protocol, prov)
+
+
+def input_hashes(paths_and_provs) -> dict[str, str]:
+    """``inputs`` provenance entry: path -> content hash of every table a job read, so each
+    output names exactly the records it was made from (the hash chain of the results)."""
+    return {str(path): prov[provenance.CONTENT_KEY] for path, prov in paths_and_provs}
 
 
 def _is_true(value: Any) -> bool:
@@ -53,12 +68,14 @@ def gate_flags(row: dict[str, Any]) -> dict[str, bool]:
 class RunTable:
     """A study's run table and what its provenance records: the session seeds by
     ``condition/session``, the endpoint params, and the ``calibration`` provenance entry
-    of every session's records by path (None for a study without a calibration)."""
+    of every session's records by path (None for a study without a calibration), and the
+    content hash of every session table read (``inputs``)."""
 
     frame: pd.DataFrame
     session_seeds: dict[str, int | None]
     endpoint_params: dict[str, Any]
     calibrations: dict[str, Any]
+    inputs: dict[str, str]
 
 
 def run_table(protocol, study_id: str) -> RunTable:
@@ -70,17 +87,16 @@ def run_table(protocol, study_id: str) -> RunTable:
     """
     study = protocol.studies[study_id]
     params = endpoint_params(protocol)
-    rows, seeds, calibrations = [], {}, {}
+    rows, seeds, calibrations, inputs = [], {}, {}, []
     for condition, session in layout.sessions_of(study):
         keys = {"study": study_id, "condition": condition, "session": session}
         runs_path = Path(layout.SESSION_RUNS.format(**keys))
         trace_path = Path(layout.SESSION_TRACE.format(**keys))
-        prov = check_same_protocol(runs_path, protocol)
-        check_same_protocol(trace_path, protocol)
+        records, prov = read_input(runs_path, protocol)
+        traces, trace_prov = read_input(trace_path, protocol)
+        inputs += [(runs_path, prov), (trace_path, trace_prov)]
         seeds[f"{condition}/{session}"] = prov.get("seeds", {}).get("session_seed")
         calibrations[str(runs_path)] = prov.get("calibration")
-        records = pq.read_table(runs_path).to_pandas()
-        traces = pq.read_table(trace_path).to_pandas()
         by_run = {rid: t.drop(columns="run_id").reset_index(drop=True)
                   for rid, t in traces.groupby("run_id", sort=False)}
         for record in records.to_dict("records"):
@@ -92,7 +108,7 @@ def run_table(protocol, study_id: str) -> RunTable:
                    **endpoints}
             rows.append({**row, **gate_flags(row)})
     frame = pd.DataFrame(rows).sort_values(SORT_KEYS, kind="stable").reset_index(drop=True)
-    return RunTable(frame, seeds, params, calibrations)
+    return RunTable(frame, seeds, params, calibrations, input_hashes(inputs))
 
 
 def located_provenance(protocol, study_id: str) -> dict[str, Any]:
@@ -118,7 +134,8 @@ def write_run_table(protocol, study_id: str, out: Path) -> None:
 
     table = run_table(protocol, study_id)
     extra: dict[str, Any] = {"session_seeds": table.session_seeds,
-                             "endpoint_params": table.endpoint_params}
+                             "endpoint_params": table.endpoint_params,
+                             "inputs": table.inputs}
     if study_id in protocol.calibrated_studies:
         extra["calibration"] = embedding.check_sessions(protocol, study_id,
                                                         table.calibrations)

@@ -10,6 +10,7 @@ import sys
 from pathlib import Path
 
 import numpy as np
+import pyarrow as pa
 import pyarrow.parquet as pq
 import pytest
 
@@ -19,7 +20,8 @@ from pipeline.boundary import stage2
 from pipeline.calibration import gatetable
 from pipeline.protocol import located
 from pipeline.protocol.points import scan_points
-from provenance import read_provenance, write_table
+from pipeline.report import chain
+from provenance import ProvenanceError, read_provenance, write_table
 from provenance.digest import result_fingerprints
 from sim.control.latch import selector_columns
 from sim.control.selector import audit_columns
@@ -168,6 +170,90 @@ def test_boundary_scan_has_one_row_per_grid_point_and_is_locked(ci_run):
     assert entry["protocol_sha256"] == _ci_hash(ci_run)
     assert (entry["chosen"], entry["reason"]) == (selection["chosen"], selection["reason"])
     assert not (REPO / "protocol" / "stage2.lock").exists(), "stage-2 lock in the protocol"
+
+
+TAMPERED_KINDS = {
+    "session records": "results/sessions/study=ci_jump/condition=a20_r1_v8/session=1/runs.parquet",
+    "session trace": "results/traces/study=ci_jump/condition=a20_r1_v8/session=2/part-0.parquet",
+    "run table": "results/ci_jump/runs.parquet",
+    "effects table": "results/ci_jump/effects.parquet",
+    "calibration table": "results/ci_calibration/calmap.parquet",
+    "gate table": "results/ci_calibration/gate.parquet",
+    "decisions table": "results/ci_selector/decisions.parquet",
+    "boundary table": "results/ci_boundary/boundary.parquet",
+    "perturbation audit": "results/ci_calibration/perturbation.parquet",
+    "cross-study effects": "results/cross_study/ci_cross_study/effects.parquet",
+}
+"""One record of every kind the report's result set holds (pipeline.report.chain)."""
+
+
+def _edit_keeping_metadata(path: Path) -> None:
+    """Change one value of the table at ``path`` and write it back with its schema metadata
+    (provenance and recorded content hash) untouched, as a hand edit with pyarrow would."""
+    table = pq.read_table(path)
+    frame = table.to_pandas()
+    column = next(c for c in frame.columns if frame[c].dtype.kind in "fi")
+    frame.loc[0, column] = frame.loc[0, column] + 1
+    edited = pa.Table.from_pandas(frame, preserve_index=False)
+    pq.write_table(edited.replace_schema_metadata(table.schema.metadata), path)
+
+
+@pytest.mark.parametrize("kind", sorted(TAMPERED_KINDS))
+def test_an_edited_record_of_any_kind_is_refused_by_name(ci_run, tmp_path, kind):
+    """The hash chain: a record edited in place (metadata kept) no longer hashes to the
+    content hash its writer recorded, and the report's verification names the file."""
+    workdir = make_workdir(tmp_path / "tampered")
+    shutil.copytree(ci_run / "results", workdir / "results")
+    assert chain.verify(ci_protocol(workdir), workdir).files   # the copy verifies as it is
+    path = TAMPERED_KINDS[kind]
+    _edit_keeping_metadata(workdir / path)
+    with pytest.raises(ProvenanceError, match=re.escape(f"{path}: content hash differs")):
+        chain.verify(ci_protocol(workdir), workdir)
+
+
+def test_a_replaced_record_is_refused_by_the_table_made_from_it(ci_run, tmp_path):
+    """A session file rewritten with a consistent hash of its own (a replacement, not an
+    edit) no longer matches the hash the run table recorded when it was made from it."""
+    workdir = make_workdir(tmp_path / "replaced")
+    shutil.copytree(ci_run / "results", workdir / "results")
+    path = TAMPERED_KINDS["session records"]
+    frame = pq.read_table(workdir / path).to_pandas()
+    column = next(c for c in frame.columns if frame[c].dtype.kind == "f")
+    frame.loc[0, column] = frame.loc[0, column] + 1
+    write_table(frame, workdir / path, read_provenance(workdir / path))   # hashes itself anew
+    with pytest.raises(ProvenanceError, match=re.escape(
+            f"{path}: content hash") + ".*recorded by results/ci_jump/runs.parquet"):
+        chain.verify(ci_protocol(workdir), workdir)
+
+
+def test_corrupt_and_edited_inputs_stop_the_job_that_reads_them(ci_run, tmp_path):
+    """A job refuses a truncated input, or one edited in place, naming the file, exit 2."""
+    workdir = make_workdir(tmp_path / "corrupt")
+    shutil.copytree(ci_run / "results", workdir / "results")
+    cli = [sys.executable, "-m", "pipeline", "--protocol-dir", CI_PROTOCOL]
+    session = workdir / TAMPERED_KINDS["session records"]
+    session.write_bytes(session.read_bytes()[: session.stat().st_size // 2])
+    done = subprocess.run([*cli, "runs", "--profile", "ci", "--study", "ci_jump", "--out",
+                           str(tmp_path / "runs.parquet")], cwd=workdir, capture_output=True,
+                          text=True)
+    assert done.returncode == 2
+    assert f"{TAMPERED_KINDS['session records']}: not a readable Parquet file" in done.stderr
+    assert "python -m pipeline runs" in done.stderr
+    _edit_keeping_metadata(workdir / TAMPERED_KINDS["run table"])
+    done = subprocess.run([*cli, "effects", "--profile", "ci", "--study", "ci_jump", "--runs",
+                           TAMPERED_KINDS["run table"], "--out", str(tmp_path / "e.parquet")],
+                          cwd=workdir, capture_output=True, text=True)
+    assert done.returncode == 2
+    assert f"{TAMPERED_KINDS['run table']}: content hash differs" in done.stderr
+    assert not (tmp_path / "e.parquet").exists()
+
+
+def test_the_report_prints_the_root_hash_of_the_verified_result_set(ci_run):
+    records = json.loads((ci_run / layout.REPORT_RECORDS).read_text())
+    assert records == {"root_sha256": chain.verify(ci_protocol(ci_run), ci_run).root_sha256,
+                       "files": chain.verify(ci_protocol(ci_run), ci_run).files}
+    assert set(TAMPERED_KINDS.values()) <= set(records["files"])
+    assert records["root_sha256"] in (ci_run / layout.REPORT).read_text()
 
 
 def test_changed_stage1_record_is_refused_by_the_stage2_lock(ci_run, tmp_path):

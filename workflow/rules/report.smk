@@ -10,7 +10,8 @@ functions are in common.smk. The replay strips are in category "Replays" (replay
 
 rule report:
     """The report of the profile: report.md, self-contained report.html, LaTeX tables
-    and figures, every number read from the Parquet outputs (pipeline.report.build)."""
+    and figures, every number read from the Parquet outputs, and records.json, the
+    verified result set with its root hash (pipeline.report.build, pipeline.report.chain)."""
     input:
         CHECK,
         runs=expand(layout.STUDY_RUNS, study=list(PROTOCOL.studies)),
@@ -18,6 +19,8 @@ rule report:
         cross_study=expand(layout.FAMILY_EFFECTS, family=PROTOCOL.cross_study_families),
         boundary=expand(layout.STUDY_BOUNDARY, study=PROTOCOL.boundary_studies),
         decisions=expand(layout.STUDY_DECISIONS, study=PROTOCOL.selector_studies),
+        calibration=expand(layout.CALIBRATION_TABLE, study=PROTOCOL.calibration_studies,
+                           table=calibration.TABLES),
         gate=expand(layout.CALIBRATION_TABLE, study=PROTOCOL.gate_studies,
                     table=gatetable.TABLE),
         perturbation=expand(layout.STUDY_PERTURBATION, study=PROTOCOL.perturbation_studies),
@@ -34,6 +37,7 @@ rule report:
         tables=report(directory(layout.REPORT_TABLES), patterns=["{name}.tex"],
                       caption="../report/tables.rst", category="Tables",
                       subcategory=report_table_subcategory, labels=report_table_labels),
+        records=layout.REPORT_RECORDS,
         # the replay_*.png copies of the strips are left to category "Replays"
         figures=report(directory(layout.REPORT_FIGURES),
                        patterns=["{name,(?!replay_)[^/]+}.png"],
