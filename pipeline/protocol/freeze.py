@@ -313,9 +313,15 @@ def verify(proto: loader.Protocol) -> dict[str, Any]:
 def load_frozen(profile: str, root: Path = loader.PROTOCOL_DIR,
                 stage2_lock: Path | None = None) -> loader.Protocol:
     """The profile, validated, refused unless it equals its frozen version and passes the
-    design check: what every pipeline job runs under."""
-    proto = loader.load(profile, root, stage2_lock=stage2_lock)
+    design check: what every pipeline job runs under.
+
+    The frozen-version check comes first: a protocol edited without a re-freeze also
+    disagrees with every stage-2 lock entry, and the refusal must name the edited file, not
+    blame the lock."""
+    proto = loader.load(profile, root)
     verify(proto)
+    if stage2_lock is not None:
+        proto = loader.with_stage2_lock(proto, stage2_lock)
     design.check(proto)
     return proto
 

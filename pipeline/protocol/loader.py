@@ -275,8 +275,16 @@ def load(profile: str, root: Path = PROTOCOL_DIR, stage2_lock: Path | None = Non
             raise ProtocolError(str(root / prof_rel), f"{key}[{index}]", f"unknown {kind}",
                                 f"'{name}': no file {root / rel}")
         documents[rel] = parse_file(root, rel)
-    selections = located_mod.read_stage2_lock(stage2_lock)["selections"]
-    protocol = Protocol(profile, root, documents, selections,
-                        Path(stage2_lock) if stage2_lock is not None else None)
+    protocol = Protocol(profile, root, documents)
     rules.check(protocol)
-    return protocol
+    return with_stage2_lock(protocol, stage2_lock) if stage2_lock is not None else protocol
+
+
+def with_stage2_lock(protocol: Protocol, stage2_lock: Path) -> Protocol:
+    """``protocol`` (loaded without a lock) with its located conditions resolved from the
+    stage-2 lock at ``stage2_lock``; refused if an entry was locked under another protocol
+    hash or names an unknown condition (``rules.check_located``)."""
+    selections = located_mod.read_stage2_lock(stage2_lock)["selections"]
+    resolved = replace(protocol, stage2_selections=selections, stage2_lock=Path(stage2_lock))
+    rules.check_located(resolved)
+    return resolved

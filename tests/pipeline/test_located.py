@@ -9,7 +9,7 @@ import pandas as pd
 import pytest
 
 from pipeline import layout, protocol, tables
-from pipeline.protocol import located
+from pipeline.protocol import freeze, located
 from pipeline.protocol.errors import ProtocolError
 from pipeline.protocol.model import Condition
 from pipeline.sessions import expand
@@ -110,6 +110,20 @@ def test_a_lock_of_another_protocol_hash_is_refused_at_load(protocol_dir):
     assert info.value.file.endswith("stage2.lock")
     assert info.value.field == "selections.ci/ci_boundary.protocol_sha256"
     assert info.value.rule == "protocol re-frozen after the stage-2 lock"
+
+
+def test_an_unfrozen_edit_is_named_before_the_lock_is_blamed(protocol_dir):
+    """With a stage-2 lock present, an edit that was not re-frozen is refused as the edit
+    (naming the file), not as a protocol re-frozen after the lock."""
+    _lock(protocol_dir, ci_boundary="a20_r1_v7_5", ci_ladder=None)
+    freeze.freeze(protocol_dir, ["ci"])
+    _load(protocol_dir)   # frozen and locked: loads
+    _lock(protocol_dir, ci_boundary="a20_r1_v7_5", ci_ladder=None)   # under the frozen hash
+    edit_yaml(protocol_dir / "studies" / "ci_jump.yaml", lambda d: d.update(seed=9003))
+    with pytest.raises(ProtocolError) as info:
+        freeze.load_frozen(PROFILE, protocol_dir, stage2_lock=_lock_path(protocol_dir))
+    assert info.value.rule == "protocol differs from the frozen one"
+    assert "modified: studies/ci_jump.yaml" in info.value.detail
 
 
 def test_a_lock_naming_an_unknown_condition_is_refused(protocol_dir):

@@ -13,14 +13,11 @@ intermediate file is not regenerated while its downstream outputs look up to dat
 
 from snakemake.exceptions import WorkflowError
 
-from pipeline import protocol as protocol_loader
-from pipeline.protocol import design, freeze
+from pipeline.protocol import freeze
 from pipeline.protocol.errors import ProtocolError
 
 try:
-    PROTOCOL = protocol_loader.load(PROFILE, PROTOCOL_DIR, stage2_lock=layout.STAGE2_LOCK)
-    freeze.verify(PROTOCOL)
-    design.check(PROTOCOL)
+    PROTOCOL = freeze.load_frozen(PROFILE, PROTOCOL_DIR, stage2_lock=layout.STAGE2_LOCK)
 except ProtocolError as exc:
     raise WorkflowError(f"protocol refused: {exc}") from None
 freeze.refresh_stamp(PROTOCOL, CHECK)
