@@ -11,21 +11,14 @@ from scipy import signal
 
 from analysis.cfc import cfc_coefficients, cfc_filter
 
+from .reference.make_reference import cfc_reference
+
 
 def lfilter_reference(x, fs, cfc):
     """Independent reference: scipy.signal.lfilter with each pass started in the steady
-    state of its first input sample (zi = lfilter_zi · x[0]), coefficients rebuilt here."""
-    wd = 2 * np.pi * cfc * 2.0775
-    wa = np.tan(wd / fs / 2)
-    den = 1 + np.sqrt(2) * wa + wa ** 2
-    a0 = wa ** 2 / den
-    b = np.array([a0, 2 * a0, a0])
-    a = np.array([1.0, 2 * (wa ** 2 - 1) / den, -(-1 + np.sqrt(2) * wa - wa ** 2) / den])
-    zi = signal.lfilter_zi(b, a)
-    y, _ = signal.lfilter(b, a, x, zi=zi * x[0])
-    r = y[::-1]
-    z, _ = signal.lfilter(b, a, r, zi=zi * r[0])
-    return z[::-1]
+    state of its first input sample (zi = lfilter_zi · x[0]), coefficients rebuilt from SAE
+    J211-1 (reference/make_reference.py, which also generates the stored values)."""
+    return cfc_reference(x, fs, cfc)[0]
 
 
 def amplitude_at(y, f, fs):
