@@ -204,7 +204,6 @@ def test_an_edited_record_of_any_kind_is_refused_by_name(ci_run, tmp_path, kind)
     content hash its writer recorded, and the report's verification names the file."""
     workdir = make_workdir(tmp_path / "tampered")
     shutil.copytree(ci_run / "results", workdir / "results")
-    assert chain.verify(ci_protocol(workdir), workdir).files   # the copy verifies as it is
     path = TAMPERED_KINDS[kind]
     _edit_keeping_metadata(workdir / path)
     with pytest.raises(ProvenanceError, match=re.escape(f"{path}: content hash differs")):
@@ -250,8 +249,8 @@ def test_corrupt_and_edited_inputs_stop_the_job_that_reads_them(ci_run, tmp_path
 
 def test_the_report_prints_the_root_hash_of_the_verified_result_set(ci_run):
     records = json.loads((ci_run / layout.REPORT_RECORDS).read_text())
-    assert records == {"root_sha256": chain.verify(ci_protocol(ci_run), ci_run).root_sha256,
-                       "files": chain.verify(ci_protocol(ci_run), ci_run).files}
+    verified = chain.verify(ci_protocol(ci_run), ci_run)   # the untouched set verifies
+    assert records == {"root_sha256": verified.root_sha256, "files": verified.files}
     assert set(TAMPERED_KINDS.values()) <= set(records["files"])
     assert records["root_sha256"] in (ci_run / layout.REPORT).read_text()
 
