@@ -10,7 +10,7 @@ PROTOCOL ?= default
 PROTOCOL_DIR ?= protocol
 CORES  ?= 2
 
-.PHONY: run test test-all test-slurm lint bench freeze unlock lock clean-results
+.PHONY: run test test-all test-slurm cases lint bench freeze unlock lock clean-results
 
 $(STAMP): requirements.lock
 	$(PYTHON) -m venv $(VENV)
@@ -33,6 +33,11 @@ test: $(STAMP)
 
 test-all: $(STAMP)
 	$(BIN)/pytest -m "not slurm" -n auto --dist loadfile
+
+# Only the robustness cases (tests marked case: malformed protocols, tampered records,
+# kill -9 trials, ...); the run ends with their count, as make test's does.
+cases: $(STAMP)
+	$(BIN)/pytest -m "case and not slurm" -n auto --dist loadfile
 
 test-slurm: $(STAMP)
 	tools/test_slurm.sh

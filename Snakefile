@@ -63,14 +63,20 @@ onsuccess:
 
 
 rule all:
-    """The default target: stage 1 of boundary location while a located pick is pending,
-    else every output of the profile."""
+    """The default target, ending every invocation with the verification of the result set
+    (pipeline.records.verify.check_result_set; a rule with a shell and no output always
+    runs). While a located pick is pending: stage 1 of boundary location. Else every
+    output of the profile and every record it stands on (pipeline.records.chain.expected_records), so that
+    a deleted intermediate is rebuilt with everything made from it, and a record changed
+    in place is refused by name instead of being passed over as up to date."""
     default_target: True
     localrule: True
     input:
         expand(layout.STUDY_BOUNDARY, study=PENDING_SOURCES) if PENDING_SOURCES else [
         layout.REPORT,
         layout.REPORT_HTML,
+        layout.REPORT_RECORDS,
+        expected_records(PROTOCOL),
         expand(layout.CALIBRATION_TABLE, study=PROTOCOL.calibration_studies,
                table=calibration.TABLES),
         expand(layout.CALIBRATION_TABLE, study=PROTOCOL.gate_studies, table=gatetable.TABLE),
@@ -79,3 +85,13 @@ rule all:
         expand(layout.STUDY_BRANCH_FIDELITY, study=PROTOCOL.branch_fidelity_studies),
         expand(layout.STUDY_BOUNDARY, study=PROTOCOL.boundary_studies),
         ],
+    params:
+        python=PYTHON,
+        profile=PROFILE,
+        protocol_dir=PROTOCOL_DIR,
+        stage1=" ".join(["--stage1", *PENDING_SOURCES]) if PENDING_SOURCES else "",
+    log:
+        log_file("verify", PROFILE),
+    shell:
+        "{params.python} -m pipeline --protocol-dir {params.protocol_dir}"
+        " verify --profile {params.profile} {params.stage1} 2>&1 | tee {log}"

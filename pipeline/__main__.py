@@ -24,6 +24,7 @@
     python -m pipeline replay  --profile P --study S --condition C --session N --pair P
                                --spec F.json --runs results/S/runs.parquet --out F.png
     python -m pipeline report  --profile P --out results/report
+    python -m pipeline verify  --profile P [--stage1 S ...]
 
 Global options: ``--protocol-dir DIR`` (default ``protocol``; the ci test profile lives in
 ``tests/protocol``) and ``--stage2-lock FILE`` (default ``results/stage2.lock``).
@@ -31,13 +32,18 @@ Global options: ``--protocol-dir DIR`` (default ``protocol``; the ci test profil
 Every command except ``freeze`` loads the profile, validates it and refuses to run
 unless its hash equals the one frozen in the directory's prereg.lock
 (``pipeline.protocol.freeze.load_frozen``). A violation prints
-``error: <file>: field '<path>': <rule>: <detail>`` and exits with status 2. This module
+``error: <file>: field '<path>': <rule>: <detail>`` and exits with status 2; an input
+record that is missing, does not parse or no longer hashes to what was recorded prints
+``error: <file>: <what> (read by rule <rule>, ...)`` and exits with status 2. This module
 only parses arguments: each command is one job function of its stage package.
 """
 
 import argparse
 import sys
+from collections.abc import Callable
+from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 from pipeline import calibration, layout, protocol
 from pipeline.audits import branch_fidelity, perturbation
@@ -45,6 +51,7 @@ from pipeline.boundary import stage1
 from pipeline.calibration import gatetable
 from pipeline.protocol import freeze
 from pipeline.protocol.errors import ProtocolError
+from pipeline.records import verify
 from pipeline.replays import strips
 from pipeline.sessions import spec
 from pipeline.tables import decisions, effects, runs
@@ -76,45 +83,64 @@ def cmd_report(args, proto) -> None:
     build(proto, args.out)
 
 
+def cmd_verify(args, proto) -> None:
+    """Verify the whole result set as a hash chain (the end of every workflow run)."""
+    print(verify.summary(verify.check_result_set(proto, args.stage1)))
+
+
 def cmd_boundary(args, proto) -> None:
     """Stage 1 of boundary location: scan summary, preregistered selection, stage-2 lock."""
     print(stage1.write_stage1(proto, args.study, args.runs, args.out, args.stage2_lock).reason)
 
 
+@dataclass(frozen=True)
+class Command:
+    """One subcommand: its job (taking the parsed arguments and the frozen protocol), its
+    own arguments, the Snakemake rule that calls it (named in every refusal) and its help."""
+
+    job: Callable[[argparse.Namespace, Any], Any]
+    args: tuple[str, ...]
+    rule: str
+    help: str
+
+
 COMMANDS = {
-    # name: (job taking (args, frozen protocol), the command's own arguments)
-    "check": (cmd_check, ()),
-    "spec": (lambda a, p: spec.write_session_spec(p, a.study, a.condition, a.session, a.out),
-             ("study", "condition", "session")),
-    "runs": (lambda a, p: runs.write_run_table(p, a.study, a.out), ("study",)),
-    "calibrate": (lambda a, p: calibration.write_tables(
+    "check": Command(cmd_check, (), "(parse time)", cmd_check.__doc__),
+    "spec": Command(lambda a, p: spec.write_session_spec(p, a.study, a.condition, a.session,
+                                                         a.out),
+                    ("study", "condition", "session"), "session_spec",
+                    "write one session spec (JSON)"),
+    "runs": Command(lambda a, p: runs.write_run_table(p, a.study, a.out), ("study",),
+                    "run_table", "assemble a study's run table"),
+    "calibrate": Command(lambda a, p: calibration.write_tables(
         p, a.study, a.runs, {t: getattr(a, t) for t in calibration.TABLES}),
-        ("study", "runs", *calibration.TABLES)),
-    "gatetable": (lambda a, p: gatetable.write_gate_table(p, a.study, a.runs, a.out),
-                  ("study", "runs")),
-    "effects": (lambda a, p: effects.write_effects(p, a.study, a.runs, a.out),
-                ("study", "runs")),
-    "cross-effects": (lambda a, p: effects.write_cross_study_effects(p, a.family, a.runs, a.out),
-                      ("family",)),
-    "decisions": (lambda a, p: decisions.write_decisions(p, a.study, a.runs, a.out),
-                  ("study", "runs")),
-    "boundary": (cmd_boundary, ("study", "runs")),
-    "perturbation": (lambda a, p: perturbation.write_audit(p, a.study, a.out), ("study",)),
-    "branch-fidelity": (lambda a, p: branch_fidelity.write_audit(p, a.study, a.out),
-                        ("study",)),
-    "replay": (lambda a, p: strips.write_replay(p, a.study, a.condition, a.session, a.pair,
-                                               a.spec, a.runs, a.out),
-               ("study", "condition", "session", "pair", "spec", "runs")),
-    "report": (cmd_report, ()),
+        ("study", "runs", *calibration.TABLES), "calibration_tables",
+        "build a calibration study's selector tables"),
+    "gatetable": Command(lambda a, p: gatetable.write_gate_table(p, a.study, a.runs, a.out),
+                         ("study", "runs"), "gate_table",
+                         "build a calibration study's speed-gate table"),
+    "effects": Command(lambda a, p: effects.write_effects(p, a.study, a.runs, a.out),
+                       ("study", "runs"), "effects", "compute a study's effects table"),
+    "cross-effects": Command(
+        lambda a, p: effects.write_cross_study_effects(p, a.family, a.runs, a.out),
+        ("family",), "cross_study_effects", "compute a cross-study family's effects table"),
+    "decisions": Command(lambda a, p: decisions.write_decisions(p, a.study, a.runs, a.out),
+                         ("study", "runs"), "decisions", "a selector study's decisions"),
+    "boundary": Command(cmd_boundary, ("study", "runs"), "boundary_select",
+                        cmd_boundary.__doc__),
+    "perturbation": Command(lambda a, p: perturbation.write_audit(p, a.study, a.out),
+                            ("study",), "perturbation_audit",
+                            "the selector perturbation audit"),
+    "branch-fidelity": Command(lambda a, p: branch_fidelity.write_audit(p, a.study, a.out),
+                               ("study",), "branch_fidelity",
+                               "the selector branch-fidelity audit"),
+    "replay": Command(lambda a, p: strips.write_replay(p, a.study, a.condition, a.session,
+                                                       a.pair, a.spec, a.runs, a.out),
+                      ("study", "condition", "session", "pair", "spec", "runs"), "replay",
+                      "re-simulate, verify and draw one replay"),
+    "report": Command(cmd_report, (), "report", cmd_report.__doc__),
+    "verify": Command(cmd_verify, (), "all", cmd_verify.__doc__),
 }
-HELP = {"check": cmd_check.__doc__, "spec": "write one session spec (JSON)",
-        "runs": "assemble a study's run table", "calibrate": "build a calibration study's "
-        "selector tables", "gatetable": "build a calibration study's speed-gate table",
-        "effects": "compute a study's effects table", "cross-effects": "compute a "
-        "cross-study family's effects table", "decisions": "a selector study's decisions",
-        "boundary": cmd_boundary.__doc__, "perturbation": "the selector perturbation audit",
-        "branch-fidelity": "the selector branch-fidelity audit", "replay": "re-simulate, "
-        "verify and draw one replay", "report": cmd_report.__doc__}
 
 
 def parser() -> argparse.ArgumentParser:
@@ -131,19 +157,23 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--reason", default="", help="why (recorded; required in spirit for "
                                                 "a re-freeze, which is a deviation)")
     p.set_defaults(job=None)
-    for name, (job, extra) in COMMANDS.items():
-        p = sub.add_parser(name, help=HELP[name])
+    for name, command in COMMANDS.items():
+        p = sub.add_parser(name, help=command.help)
         p.add_argument("--profile", required=True)
-        if name != "calibrate":
+        if name not in ("calibrate", "verify"):
             p.add_argument("--out", type=Path, required=name != "check")
-        for arg in extra:
+        for arg in command.args:
             p.add_argument(f"--{arg}", required=True,
                            type=int if arg in ("session", "pair") else Path
                            if arg in ("runs", "spec", *calibration.TABLES) else str)
         if name == "cross-effects":
             p.add_argument("--runs", required=True, nargs="+", type=Path,
                            help="the run table of every study of the family")
-        p.set_defaults(job=job)
+        if name == "verify":
+            p.add_argument("--stage1", nargs="*", default=[],
+                           help="boundary studies whose stage 2 waits: verify their "
+                                "stage-1 tables only")
+        p.set_defaults(job=command.job)
     return top
 
 
@@ -159,7 +189,10 @@ def main(argv: list[str] | None = None) -> int:
         print(f"error: {exc}", file=sys.stderr)
         return 2
     except ProvenanceError as exc:
-        print(f"error: {exc} (read by `python -m pipeline {args.command}`)", file=sys.stderr)
+        rule = COMMANDS[args.command].rule if args.command in COMMANDS else None
+        remedy = f"; {verify.REBUILD}" if args.command == "verify" else ""
+        print(f"error: {exc} (read by rule {rule}, `python -m pipeline {args.command}`)"
+              f"{remedy}", file=sys.stderr)
         return 2
     return 0
 

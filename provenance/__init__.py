@@ -1,7 +1,8 @@
 """Provenance of every output: Parquet tables written atomically with a JSON provenance
 dict and the content hash of their own records in their Arrow schema metadata, read back
-verified (``parquet``, re-exported here); content hashes of records (``digest``). Used by
-the simulator's sessions and by every pipeline stage alike."""
+verified (``parquet``, re-exported here); session specs written and read the same way
+(``specs``); content hashes of records (``digest``). Used by the simulator's sessions and
+by every pipeline stage alike."""
 
 from provenance.parquet import (
     CONTENT_KEY,
@@ -20,6 +21,7 @@ from provenance.parquet import (
     write_table,
     written_content_sha256,
 )
+from provenance.specs import read_spec, write_spec
 
 __all__ = [
     "CONTENT_KEY",
@@ -33,8 +35,10 @@ __all__ = [
     "package_versions",
     "read_frame",
     "read_provenance",
+    "read_spec",
     "read_table",
     "write_json",
+    "write_spec",
     "write_table",
     "written_content_sha256",
 ]

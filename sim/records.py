@@ -55,10 +55,14 @@ def decision_table(runs: pd.DataFrame) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
-def session_provenance(session: Mapping) -> dict:
-    """The provenance of a session's tables: the spec's, plus engine versions and seed."""
-    prov = dict(session.get("provenance") or {})
+def session_provenance(session: Mapping, spec_path: str, spec_sha256: str) -> dict:
+    """The provenance of a session's tables: the spec's, plus engine versions and seed, with
+    ``inputs`` naming the spec and its content hash (the link of the hash chain from the
+    records to what they were asked for; the spec's own ``inputs`` stay with the spec)."""
+    prov = {k: v for k, v in (session.get("provenance") or {}).items()
+            if k not in ("content_sha256", "inputs")}
     prov.update(pybullet_version=version("pybullet"), numpy_version=np.__version__,
-                session_seed=(session.get("session") or {}).get("seed"))
+                session_seed=(session.get("session") or {}).get("seed"),
+                inputs={str(spec_path): spec_sha256})
     return prov
 

@@ -205,10 +205,12 @@ def write_audit(protocol, study_id: str, out: Path) -> None:
         raise ProtocolError(protocol.path(f"studies/{study_id}.yaml"),
                             f"calibration.{KEY}", "no branch-fidelity audit",
                             f"'{study_id}' is not a calibration study with an audit block")
-    rows, entry = embedding.load_tables(protocol, study_id)
+    embedded = embedding.load_tables(protocol, study_id)
+    rows = embedded.rows
     block = perturbation.audit_block(protocol, study_id, KEY)
     points = perturbation.audit_points(protocol, study_id, rows, KEY)
     frame = audit(suite(points, block["boundary_inset"]))
     provenance.write_table(frame, out, provenance.make(
-        protocol, study=study_id, calibration=entry, branch_fidelity=block,
+        protocol, study=study_id, calibration=embedded.entry, inputs=embedded.inputs,
+        branch_fidelity=block,
         outcome_eligible=eligible_rows(rows["outcome"])))

@@ -284,8 +284,10 @@ def write_audit(protocol, study_id: str, out: Path) -> None:
         raise ProtocolError(protocol.path(f"studies/{study_id}.yaml"),
                             "calibration.perturbation_audit", "no perturbation audit",
                             f"'{study_id}' is not a calibration study with an audit block")
-    rows, entry = embedding.load_tables(protocol, study_id)
+    embedded = embedding.load_tables(protocol, study_id)
+    rows = embedded.rows
     block = audit_block(protocol, study_id)
     frame = audit(audit_points(protocol, study_id, rows), ErrorGrid.from_protocol(block))
     provenance.write_table(frame, out, provenance.make(
-        protocol, study=study_id, calibration=entry, perturbation_audit=block))
+        protocol, study=study_id, calibration=embedded.entry, inputs=embedded.inputs,
+        perturbation_audit=block))

@@ -23,11 +23,14 @@ the canonical hash of the per-file map frozen with the entry, so ``profiles[p]``
 agree with ``p``'s last entry. Sequences strictly increase through the file (they are
 global to it and may have gaps). An entry edited, deleted or moved, a per-file hash
 garbled, or a profile entry out of step with its history is refused naming the field.
+In a git checkout the history must also begin with the committed lock's history
+(:func:`check_committed`), so even a consistently rehashed rewrite is refused.
 """
 
 import datetime as _dt
 import json
 import re
+import subprocess
 from pathlib import Path
 from typing import Any
 
@@ -51,11 +54,54 @@ def _empty_lock() -> dict[str, Any]:
 
 
 def read_lock(root: Path) -> dict[str, Any]:
-    """The lock, checked whole (:func:`check_lock`), or an empty one if none was written."""
+    """The lock, checked whole (:func:`check_lock`) and against the committed one
+    (:func:`check_committed`), or an empty one if none was written."""
     path = lock_path(root)
     lock = lockfile.read(path, _empty_lock, ("profiles", "history"), "lock")
     check_lock(lock, path)
+    check_committed(lock, path)
     return lock
+
+
+def committed_lock(path: Path) -> dict[str, Any] | None:
+    """The lock at ``path`` as committed at git ``HEAD``; None where there is none to compare
+    with (not a git checkout, git not installed, the lock not committed, or its committed
+    text not a JSON object)."""
+    path = Path(path)
+    try:
+        shown = subprocess.run(["git", "-C", str(path.parent), "show", f"HEAD:./{path.name}"],
+                               capture_output=True, timeout=30)
+    except (OSError, subprocess.SubprocessError):
+        return None
+    if shown.returncode != 0:
+        return None
+    try:
+        lock = json.loads(shown.stdout.decode("utf-8"))
+    except ValueError:
+        return None
+    return lock if isinstance(lock, dict) else None
+
+
+def check_committed(lock: dict[str, Any], path: Path | str) -> None:
+    """Refuse a lock whose history does not begin with the committed lock's history.
+
+    The committed history (git ``HEAD``, :func:`committed_lock`) may only be extended: a
+    new freeze appends an entry, and nothing committed is rewritten, deleted or reordered,
+    even as a consistent new chain (which :func:`check_lock` alone cannot tell from the
+    original). Outside a git checkout only the chain is checked."""
+    committed = committed_lock(Path(path))
+    history = committed.get("history") if committed else None
+    if not isinstance(history, list):
+        return
+    current = lock["history"]
+    for i, entry in enumerate(history):
+        if i >= len(current) or current[i] != entry:
+            sequence = entry.get("sequence") if isinstance(entry, dict) else None
+            what = "is missing" if i >= len(current) else "differs"
+            raise ProtocolError(str(path), f"history[{i}]", ALTERED,
+                                f"the committed lock's entry {i} (sequence {sequence}) "
+                                f"{what} here: the committed history was rewritten; "
+                                f"{_RESTORE}")
 
 
 ALTERED = "deviation record altered"

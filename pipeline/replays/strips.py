@@ -7,10 +7,10 @@ compared with the study's run-table row (refused if any differs), then the frame
 listed arms are drawn as one strip, a row per arm, at results/replays/.
 """
 
-import json
 import math
 from pathlib import Path
 
+import provenance
 from pipeline import layout, tables
 from pipeline.protocol.errors import ProtocolError
 from pipeline.protocol.model import Replay
@@ -60,7 +60,7 @@ def render(protocol, entry: Replay, spec_path: Path, runs_path: Path, out: Path)
     from sim import render as sim_render  # PyBullet and matplotlib: only replays pay
     from sim.spec import parse_run_spec
 
-    spec = json.loads(Path(spec_path).read_text(encoding="utf-8"))
+    spec, _ = provenance.read_spec(Path(spec_path))
     found = (spec.get("provenance") or {}).get("protocol_sha256")
     if found != protocol.sha256:
         raise ProtocolError(str(spec_path), "provenance.protocol_sha256",

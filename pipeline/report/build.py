@@ -19,7 +19,8 @@ from pipeline import boundary, layout
 from pipeline.calibration import gatetable
 from pipeline.protocol import design, freeze
 from pipeline.protocol import located as located_mod
-from pipeline.report import chain, inputs
+from pipeline.records import chain
+from pipeline.report import inputs
 from pipeline.report.render import figures, html, latex, markdown
 from pipeline.report.render.document import Block, Figure, Heading, Table, Text
 from pipeline.report.sections import ablation as ablation_mod

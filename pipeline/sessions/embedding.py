@@ -10,6 +10,7 @@ gate if it has a speed-gated arm. Each is identified by its content hash
 output downstream of it.
 """
 
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -34,26 +35,37 @@ def embedded_tables(protocol, study_id: str) -> tuple[str, ...]:
     return (*(calibration.TABLES if selector else ()), *((gatetable.TABLE,) if gated else ()))
 
 
-def load(protocol, study_id: str) -> tuple[dict[str, list[dict]], dict[str, Any]]:
-    """The calibration tables a calibrated study embeds (:func:`embedded_tables`) as row
-    lists, and their provenance entry
-    ``{"study": <calibration study>, "sha256": {<table>: <content hash>}}``."""
+@dataclass(frozen=True)
+class EmbeddedTables:
+    """Calibration tables as a job reads them: ``rows`` by table name, the ``entry`` that
+    identifies them in provenance ``calibration`` (``{"study": <calibration study>,
+    "sha256": {<table>: calibration.digest}}``), and ``inputs``, the content hash of each
+    file read by path (provenance ``inputs``, the hash chain of the results)."""
+
+    rows: dict[str, list[dict]]
+    entry: dict[str, Any]
+    inputs: dict[str, str]
+
+
+def load(protocol, study_id: str) -> EmbeddedTables:
+    """The calibration tables a calibrated study embeds (:func:`embedded_tables`)."""
     return load_tables(protocol, protocol.studies[study_id].calibrated_by,
                        embedded_tables(protocol, study_id))
 
 
 def load_tables(protocol, calibration_id: str,
-                names: tuple[str, ...] = calibration.TABLES
-                ) -> tuple[dict[str, list[dict]], dict[str, Any]]:
-    """The tables ``names`` of calibration study ``calibration_id`` as row lists, and their
-    provenance entry (as :func:`load`)."""
-    rows, hashes = {}, {}
+                names: tuple[str, ...] = calibration.TABLES) -> EmbeddedTables:
+    """The tables ``names`` of calibration study ``calibration_id``, each verified against
+    its content hash and refused if made under another protocol (``tables.read_input``)."""
+    rows, hashes, read = {}, {}, []
     for table in names:
         path = Path(table_path(calibration_id, table))
-        frame, _ = tables.read_input(path, protocol)
+        frame, prov = tables.read_input(path, protocol)
         rows[table] = calibration.records(frame)
         hashes[table] = calibration.digest(frame)
-    return rows, {"study": calibration_id, "sha256": hashes}
+        read.append((path, prov))
+    return EmbeddedTables(rows, {"study": calibration_id, "sha256": hashes},
+                          tables.input_hashes(read))
 
 
 def profile_class(protocol, study_id: str, condition: Condition) -> str:
@@ -111,7 +123,7 @@ def check_sessions(protocol, study_id: str, recorded: dict[str, Any | None]) -> 
     """Refuse sessions of a calibrated study built from other calibration tables than the
     current ones; ``recorded`` maps a session path to its provenance ``calibration``.
     Returns the current provenance entry."""
-    current = load(protocol, study_id)[1]
+    current = load(protocol, study_id).entry
     for path, entry in recorded.items():
         if entry != current:
             raise ProtocolError(path, "dart_s.provenance.calibration",

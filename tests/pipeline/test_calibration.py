@@ -245,7 +245,7 @@ def test_sessions_from_other_calibration_tables_are_refused(ci, tmp_path, monkey
         provenance.write_table(calibration.build(ci, CAL, runs, table),
                                embedding.table_path(CAL, table),
                                {"protocol_sha256": ci.sha256})
-    current = embedding.load(ci, SEL)[1]
+    current = embedding.load(ci, SEL).entry
     assert embedding.check_sessions(ci, SEL, {"s1": current}) == current
     stale = {**current, "sha256": {**current["sha256"], "calmap": "0" * 64}}
     with pytest.raises(ProtocolError) as info:

@@ -2,6 +2,7 @@
 
 import json
 import shutil
+import subprocess
 
 import pytest
 
@@ -208,6 +209,7 @@ TAMPERINGS = {
 }
 
 
+@pytest.mark.case("altered deviation records")
 @pytest.mark.parametrize("kind", sorted(TAMPERINGS))
 def test_altered_deviation_record_is_refused_naming_lock_and_field(history_dir, kind):
     lock = _lock(history_dir)
@@ -299,3 +301,45 @@ def test_migrate_lock_file_rewrites_a_legacy_lock_that_then_verifies(protocol_di
         freeze.verify(protocol.load("ci", protocol_dir))
     freeze.migrate_lock_file(protocol_dir / "prereg.lock")
     freeze.verify(protocol.load("ci", protocol_dir))
+
+
+def _commit(directory):
+    """Make ``directory`` a git checkout with everything committed."""
+    git = ["git", "-C", str(directory), "-c", "user.name=test", "-c",
+           "user.email=test@localhost"]
+    for args in (["init", "-q"], ["add", "-A"], ["commit", "-q", "-m", "frozen"]):
+        subprocess.run([*git, *args], check=True, capture_output=True)
+
+
+@pytest.mark.case("altered deviation records")
+def test_a_consistent_rewrite_of_the_committed_history_is_refused(history_dir):
+    """The last entry's reason rewritten and the entry rehashed: the chain still holds
+    (nothing after it, and profiles do not record entry hashes), so only the committed
+    lock can tell; it does, naming the entry."""
+    _commit(history_dir)
+    lock = _lock(history_dir)
+    lock["history"][4]["reason"] = "a better story"
+    _rehash(lock["history"][4])
+    freeze.check_lock(lock, "prereg.lock")        # a consistent chain
+    _write_lock(history_dir, lock)
+    with pytest.raises(ProtocolError) as info:
+        freeze.verify(protocol.load("ci", history_dir))
+    assert (info.value.file, info.value.field) == (str(history_dir / "prereg.lock"),
+                                                   "history[4]")
+    assert info.value.rule == freeze.ALTERED
+    assert "committed history was rewritten" in info.value.detail
+
+
+def test_a_freeze_appended_to_the_committed_history_is_accepted(history_dir):
+    _commit(history_dir)
+    edit_yaml(history_dir / "studies" / "ci_static.yaml", lambda d: d.update(seed=6))
+    assert len(freeze.freeze(history_dir, ["ci"], reason="appended")) == 1
+    freeze.verify(protocol.load("ci", history_dir))
+    lock = _lock(history_dir)
+    lock["history"] = lock["history"][:5]                # the appended entry dropped again
+    lock["profiles"]["ci"] = json.loads(subprocess.run(
+        ["git", "-C", str(history_dir), "show", "HEAD:./prereg.lock"], check=True,
+        capture_output=True).stdout)["profiles"]["ci"]
+    _write_lock(history_dir, lock)
+    edit_yaml(history_dir / "studies" / "ci_static.yaml", lambda d: d.update(seed=5))
+    freeze.verify(protocol.load("ci", history_dir))      # back to the committed lock

@@ -18,11 +18,13 @@ def test_the_table_is_large_and_its_ids_unique():
     assert len(ids) == len(set(ids))
 
 
+@pytest.mark.case("malformed protocols")
 @pytest.mark.parametrize("case", CASES, ids=lambda c: c.id)
 def test_refused_naming_file_field_and_rule(case, protocol_dir, tmp_path):
     assert refusal_cases.refusal_problem(case, protocol_dir, tmp_path) is None
 
 
+@pytest.mark.case("values at a sanity bound")
 @pytest.mark.parametrize("edge", EDGES, ids=lambda e: e.id)
 def test_a_value_at_a_sanity_bound_loads(edge, protocol_dir):
     assert refusal_cases.edge_problem(edge, protocol_dir) is None

@@ -12,6 +12,7 @@ import provenance
 from pipeline import calibration, layout, replays
 from pipeline.calibration import gatetable
 from pipeline.protocol import located
+from pipeline.records.chain import expected_records
 from pipeline.sessions import embedding
 
 # Jobs run with the Python of the environment running Snakemake (the venv of `make run`),

@@ -11,7 +11,7 @@ functions are in common.smk. The replay strips are in category "Replays" (replay
 rule report:
     """The report of the profile: report.md, self-contained report.html, LaTeX tables
     and figures, every number read from the Parquet outputs, and records.json, the
-    verified result set with its root hash (pipeline.report.build, pipeline.report.chain)."""
+    verified result set with its root hash (pipeline.report.build, pipeline.records.chain)."""
     input:
         CHECK,
         runs=expand(layout.STUDY_RUNS, study=list(PROTOCOL.studies)),

@@ -7,7 +7,8 @@ show-failed-logs: true
 printshellcmds: false
 keep-going: false
 latency-wait: 5
-quiet: [host, reason]         # keep the progress lines ("n of m steps (x%) done")
+quiet: [host, reason]         # keep the progress lines ("n of m steps (x%) done"), and
+                              # the job blocks, which carry a failed job's error and log
 default-resources:
   mem_mb: 1000
   runtime: 10
