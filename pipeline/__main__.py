@@ -2,7 +2,8 @@
 
     python -m pipeline freeze [--profile P ...] [--reason TEXT]
     python -m pipeline check   --profile P [--out results/protocol/P.check.json]
-    python -m pipeline spec    --profile P --study S --condition C --session N --out F.json
+    python -m pipeline session --profile P --study S --condition C --session N
+                               --spec F.json --runs RUNS.parquet --trace TRACE.parquet
     python -m pipeline runs    --profile P --study S --out results/S/runs.parquet
     python -m pipeline calibrate --profile P --study S --runs results/S/runs.parquet
                                --calmap F --outcome F --baseline F
@@ -31,31 +32,41 @@ Global options: ``--protocol-dir DIR`` (default ``protocol``; the ci test profil
 
 Every command except ``freeze`` loads the profile, validates it and refuses to run
 unless its hash equals the one frozen in the directory's prereg.lock
-(``pipeline.protocol.freeze.load_frozen``). A violation prints
-``error: <file>: field '<path>': <rule>: <detail>`` and exits with status 2; an input
-record that is missing, does not parse or no longer hashes to what was recorded prints
-``error: <file>: <what> (read by rule <rule>, ...)`` and exits with status 2. This module
-only parses arguments: each command is one job function of its stage package.
+(``pipeline.protocol.freeze.load_frozen``); ``session``, run once per session, verifies
+it by that hash without re-validating it (the workflow validated it when it was parsed).
+A violation prints ``error: <file>: field '<path>': <rule>: <detail>`` and exits with
+status 2; an input record that is missing, does not parse or no longer hashes to what was
+recorded prints ``error: <file>: <what> (read by rule <rule>, ...)`` and exits with status
+2. This module only parses arguments: each command is one job function of its stage
+package.
 """
 
 import argparse
+import importlib
 import sys
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from pipeline import calibration, layout, protocol
-from pipeline.audits import branch_fidelity, perturbation
-from pipeline.boundary import stage1
-from pipeline.calibration import gatetable
-from pipeline.protocol import freeze
+from pipeline import layout
+from pipeline.protocol import PROTOCOL_DIR, freeze
 from pipeline.protocol.errors import ProtocolError
-from pipeline.records import verify
-from pipeline.replays import strips
-from pipeline.sessions import spec
-from pipeline.tables import decisions, effects, runs
 from provenance import ProvenanceError
+
+SELECTOR_TABLES = layout.SELECTOR_TABLES
+REBUILD = ("delete it and run again: the workflow rebuilds it and everything made from it "
+           "(a missing record is rebuilt the same way)")
+"""What a refusal of the end-of-run verification (``verify``) tells the user to do."""
+
+
+def stage(module: str, function: str) -> Callable[..., Any]:
+    """The job function ``function`` of stage module ``module``, imported when called: each
+    command imports only its own stage (a session job neither the statistics nor the
+    report), which matters for the thousands of session jobs of a profile."""
+    def call(*args: Any) -> Any:
+        return getattr(importlib.import_module(module), function)(*args)
+    return call
 
 
 def cmd_freeze(args) -> None:
@@ -78,19 +89,19 @@ def cmd_check(args, proto) -> None:
 
 def cmd_report(args, proto) -> None:
     """Write the report directory of the profile (report.md, report.html, tables, figures)."""
-    from pipeline.report.build import build  # deferred: matplotlib; only the report pays
-
-    build(proto, args.out)
+    stage("pipeline.report.build", "build")(proto, args.out)
 
 
 def cmd_verify(args, proto) -> None:
     """Verify the whole result set as a hash chain (the end of every workflow run)."""
-    print(verify.summary(verify.check_result_set(proto, args.stage1)))
+    result = stage("pipeline.records.verify", "check_result_set")(proto, args.stage1)
+    print(stage("pipeline.records.verify", "summary")(result))
 
 
 def cmd_boundary(args, proto) -> None:
     """Stage 1 of boundary location: scan summary, preregistered selection, stage-2 lock."""
-    print(stage1.write_stage1(proto, args.study, args.runs, args.out, args.stage2_lock).reason)
+    print(stage("pipeline.boundary.stage1", "write_stage1")(
+        proto, args.study, args.runs, args.out, args.stage2_lock).reason)
 
 
 @dataclass(frozen=True)
@@ -104,40 +115,58 @@ class Command:
     help: str
 
 
+def job(target: str, call: Callable[..., Any]) -> Callable[[argparse.Namespace, Any], Any]:
+    """The job of a command: ``call(function, args, protocol)`` with the stage function
+    ``target`` ("module:function", imported when the job runs, :func:`stage`)."""
+    module, function = target.split(":")
+    return lambda args, proto: call(stage(module, function), args, proto)
+
+
 COMMANDS = {
     "check": Command(cmd_check, (), "(parse time)", cmd_check.__doc__),
-    "spec": Command(lambda a, p: spec.write_session_spec(p, a.study, a.condition, a.session,
-                                                         a.out),
-                    ("study", "condition", "session"), "session_spec",
-                    "write one session spec (JSON)"),
-    "runs": Command(lambda a, p: runs.write_run_table(p, a.study, a.out), ("study",),
-                    "run_table", "assemble a study's run table"),
-    "calibrate": Command(lambda a, p: calibration.write_tables(
-        p, a.study, a.runs, {t: getattr(a, t) for t in calibration.TABLES}),
-        ("study", "runs", *calibration.TABLES), "calibration_tables",
+    "session": Command(
+        job("pipeline.sessions.job:run_session",
+            lambda f, a, p: f(p, a.study, a.condition, a.session, a.spec, a.runs, a.trace)),
+        ("study", "condition", "session", "spec", "runs", "trace"), "session",
+        "write one session spec (JSON) and simulate it"),
+    "runs": Command(
+        job("pipeline.tables.runs:write_run_table", lambda f, a, p: f(p, a.study, a.out)),
+        ("study",), "run_table", "assemble a study's run table"),
+    "calibrate": Command(
+        job("pipeline.calibration.selector_tables:write_tables",
+            lambda f, a, p: f(p, a.study, a.runs, {t: getattr(a, t) for t in SELECTOR_TABLES})),
+        ("study", "runs", *SELECTOR_TABLES), "calibration_tables",
         "build a calibration study's selector tables"),
-    "gatetable": Command(lambda a, p: gatetable.write_gate_table(p, a.study, a.runs, a.out),
-                         ("study", "runs"), "gate_table",
-                         "build a calibration study's speed-gate table"),
-    "effects": Command(lambda a, p: effects.write_effects(p, a.study, a.runs, a.out),
-                       ("study", "runs"), "effects", "compute a study's effects table"),
+    "gatetable": Command(
+        job("pipeline.calibration.gatetable:write_gate_table",
+            lambda f, a, p: f(p, a.study, a.runs, a.out)),
+        ("study", "runs"), "gate_table", "build a calibration study's speed-gate table"),
+    "effects": Command(
+        job("pipeline.tables.effects:write_effects", lambda f, a, p: f(p, a.study, a.runs, a.out)),
+        ("study", "runs"), "effects", "compute a study's effects table"),
     "cross-effects": Command(
-        lambda a, p: effects.write_cross_study_effects(p, a.family, a.runs, a.out),
+        job("pipeline.tables.effects:write_cross_study_effects",
+            lambda f, a, p: f(p, a.family, a.runs, a.out)),
         ("family",), "cross_study_effects", "compute a cross-study family's effects table"),
-    "decisions": Command(lambda a, p: decisions.write_decisions(p, a.study, a.runs, a.out),
-                         ("study", "runs"), "decisions", "a selector study's decisions"),
+    "decisions": Command(
+        job("pipeline.tables.decisions:write_decisions",
+            lambda f, a, p: f(p, a.study, a.runs, a.out)),
+        ("study", "runs"), "decisions", "a selector study's decisions"),
     "boundary": Command(cmd_boundary, ("study", "runs"), "boundary_select",
                         cmd_boundary.__doc__),
-    "perturbation": Command(lambda a, p: perturbation.write_audit(p, a.study, a.out),
-                            ("study",), "perturbation_audit",
-                            "the selector perturbation audit"),
-    "branch-fidelity": Command(lambda a, p: branch_fidelity.write_audit(p, a.study, a.out),
-                               ("study",), "branch_fidelity",
-                               "the selector branch-fidelity audit"),
-    "replay": Command(lambda a, p: strips.write_replay(p, a.study, a.condition, a.session,
-                                                       a.pair, a.spec, a.runs, a.out),
-                      ("study", "condition", "session", "pair", "spec", "runs"), "replay",
-                      "re-simulate, verify and draw one replay"),
+    "perturbation": Command(
+        job("pipeline.audits.perturbation:write_audit", lambda f, a, p: f(p, a.study, a.out)),
+        ("study",), "perturbation_audit", "the selector perturbation audit"),
+    "branch-fidelity": Command(
+        job("pipeline.audits.branch_fidelity:write_audit",
+            lambda f, a, p: f(p, a.study, a.out)),
+        ("study",), "branch_fidelity", "the selector branch-fidelity audit"),
+    "replay": Command(
+        job("pipeline.replays.strips:write_replay",
+            lambda f, a, p: f(p, a.study, a.condition, a.session, a.pair, a.spec, a.runs,
+                              a.out)),
+        ("study", "condition", "session", "pair", "spec", "runs"), "replay",
+        "re-simulate, verify and draw one replay"),
     "report": Command(cmd_report, (), "report", cmd_report.__doc__),
     "verify": Command(cmd_verify, (), "all", cmd_verify.__doc__),
 }
@@ -147,7 +176,7 @@ def parser() -> argparse.ArgumentParser:
     """The command line: global options, ``freeze``, and one subcommand per job."""
     top = argparse.ArgumentParser(prog="python -m pipeline", description=__doc__,
                                   formatter_class=argparse.RawDescriptionHelpFormatter)
-    top.add_argument("--protocol-dir", type=Path, default=protocol.PROTOCOL_DIR,
+    top.add_argument("--protocol-dir", type=Path, default=PROTOCOL_DIR,
                      help="the protocol directory (profiles/, studies/, claims/, prereg.lock)")
     top.add_argument("--stage2-lock", type=Path, default=Path(layout.STAGE2_LOCK),
                      help="the stage-2 lock of boundary location (default: %(default)s)")
@@ -160,12 +189,12 @@ def parser() -> argparse.ArgumentParser:
     for name, command in COMMANDS.items():
         p = sub.add_parser(name, help=command.help)
         p.add_argument("--profile", required=True)
-        if name not in ("calibrate", "verify"):
+        if name not in ("calibrate", "verify", "session"):
             p.add_argument("--out", type=Path, required=name != "check")
         for arg in command.args:
             p.add_argument(f"--{arg}", required=True,
                            type=int if arg in ("session", "pair") else Path
-                           if arg in ("runs", "spec", *calibration.TABLES) else str)
+                           if arg in ("runs", "spec", "trace", *SELECTOR_TABLES) else str)
         if name == "cross-effects":
             p.add_argument("--runs", required=True, nargs="+", type=Path,
                            help="the run table of every study of the family")
@@ -184,13 +213,14 @@ def main(argv: list[str] | None = None) -> int:
             cmd_freeze(args)
         else:
             args.job(args, freeze.load_frozen(args.profile, args.protocol_dir,
-                                              stage2_lock=args.stage2_lock))
+                                              stage2_lock=args.stage2_lock,
+                                              revalidate=args.command != "session"))
     except ProtocolError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
     except ProvenanceError as exc:
         rule = COMMANDS[args.command].rule if args.command in COMMANDS else None
-        remedy = f"; {verify.REBUILD}" if args.command == "verify" else ""
+        remedy = f"; {REBUILD}" if args.command == "verify" else ""
         print(f"error: {exc} (read by rule {rule}, `python -m pipeline {args.command}`)"
               f"{remedy}", file=sys.stderr)
         return 2

@@ -2,6 +2,8 @@
 
 RESULTS = "results"
 CHECK = f"{RESULTS}/protocol/{{profile}}.check.json"
+CODE_STAMP = f"{RESULTS}/code/{{name}}.json"
+"""A code stamp (``provenance.code``): the content hash of the source packages a rule runs."""
 SESSION_SPEC = f"{RESULTS}/specs/study={{study}}/condition={{condition}}/session={{session}}.json"
 SESSION_RUNS = (f"{RESULTS}/sessions/study={{study}}/condition={{condition}}/"
                 f"session={{session}}/runs.parquet")
@@ -17,6 +19,8 @@ STUDY_BOUNDARY = f"{RESULTS}/{{study}}/boundary.parquet"
 STUDY_PERTURBATION = f"{RESULTS}/{{study}}/perturbation.parquet"
 STUDY_BRANCH_FIDELITY = f"{RESULTS}/{{study}}/branch_fidelity.parquet"
 CALIBRATION_TABLE = f"{RESULTS}/{{study}}/{{table}}.parquet"
+SELECTOR_TABLES = ("calmap", "outcome", "baseline")
+"""The selector's calibration tables, by ``{table}`` of ``CALIBRATION_TABLE``."""
 REPLAY = f"{RESULTS}/replays/{{study}}/{{condition}}_s{{session}}_p{{pair}}.png"
 STAGE2_LOCK = f"{RESULTS}/stage2.lock"
 """The stage-2 lock (``pipeline.boundary.stage2``): published with the results it governs."""

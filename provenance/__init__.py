@@ -1,9 +1,10 @@
 """Provenance of every output: Parquet tables written atomically with a JSON provenance
 dict and the content hash of their own records in their Arrow schema metadata, read back
 verified (``parquet``, re-exported here); session specs written and read the same way
-(``specs``); content hashes of records (``digest``). Used by the simulator's sessions and
-by every pipeline stage alike."""
+(``specs``); content hashes of records (``digest``) and of source code (``code``). Used
+by the simulator's sessions and by every pipeline stage alike."""
 
+from provenance.code import refresh_code_stamp
 from provenance.parquet import (
     CONTENT_KEY,
     METADATA_KEY,
@@ -37,6 +38,7 @@ __all__ = [
     "read_provenance",
     "read_spec",
     "read_table",
+    "refresh_code_stamp",
     "write_json",
     "write_spec",
     "write_table",

@@ -13,11 +13,8 @@ from __future__ import annotations
 import argparse
 import sys
 
-import pandas as pd
-
-from provenance import ProvenanceError, read_spec, write_table
-from sim.records import run_record, session_provenance
-from sim.session import Session
+from provenance import ProvenanceError
+from sim.session_job import SessionInputError, run_spec_file
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -27,35 +24,13 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--trace", required=True, help="output traces (Parquet)")
     args = ap.parse_args(argv)
     try:
-        session_spec, spec_sha256 = read_spec(args.session)
+        run_spec_file(args.session, args.runs, args.trace)
     except ProvenanceError as exc:
         print(f"error: {exc} (read by rule session, `python -m sim`)", file=sys.stderr)
         return 2
-    info = session_spec.get("session") or {}
-    runs = session_spec.get("runs")
-    if not isinstance(runs, list) or not runs:
-        print("runs: must be a non-empty list of run specs", file=sys.stderr)
+    except SessionInputError as exc:
+        print(str(exc), file=sys.stderr)
         return 2
-    with Session(info.get("nuisance")) as session:
-        try:
-            specs = [session.validate(r) for r in runs]
-        except ValueError as exc:
-            print(f"invalid run spec: {exc}", file=sys.stderr)
-            return 2
-        ids = [s.run_id for s in specs]
-        if len(set(ids)) != len(ids):
-            print("runs: run_id values must be unique within a session", file=sys.stderr)
-            return 2
-        records, traces = [], []
-        for raw, spec in zip(runs, specs, strict=True):
-            run = session.run(raw)
-            records.append(run_record(run, spec))
-            traces.append(run.trace.assign(run_id=run.run_id))
-    prov = session_provenance(session_spec, args.session, spec_sha256)
-    trace = pd.concat(traces, ignore_index=True)
-    trace = trace[["run_id", *[c for c in trace.columns if c != "run_id"]]]
-    write_table(trace, args.trace, prov)
-    write_table(pd.DataFrame(records), args.runs, prov)
     return 0
 
 

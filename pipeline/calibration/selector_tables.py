@@ -18,12 +18,13 @@ import numpy as np
 import pandas as pd
 
 import provenance
+from pipeline import layout
 from pipeline.protocol.canonical import sha256_of
 from pipeline.protocol.errors import ProtocolError
 from pipeline.protocol.points import POINT_COLUMNS, calibration_points
 from pipeline.tables.runs import inherited_provenance, input_hashes, read_input
 
-TABLES = ("calmap", "outcome", "baseline")
+TABLES = layout.SELECTOR_TABLES
 """The tables a calibration study yields, in build order."""
 
 

@@ -357,18 +357,24 @@ def verify(proto: loader.Protocol) -> dict[str, Any]:
 
 
 def load_frozen(profile: str, root: Path = loader.PROTOCOL_DIR,
-                stage2_lock: Path | None = None) -> loader.Protocol:
+                stage2_lock: Path | None = None, revalidate: bool = True) -> loader.Protocol:
     """The profile, validated, refused unless it equals its frozen version and passes the
     design check: what every pipeline job runs under.
 
     The frozen-version check comes first: a protocol edited without a re-freeze also
     disagrees with every stage-2 lock entry, and the refusal must name the edited file, not
-    blame the lock."""
-    proto = loader.load(profile, root)
+    blame the lock.
+
+    ``revalidate=False`` (the session jobs, thousands per profile) verifies the protocol by
+    its frozen hash instead of re-validating it: the files are parsed strictly and their
+    hash must equal the frozen one, which the workflow validated and design-checked with
+    this code when it was parsed (``workflow/rules/protocol.smk``), before any job."""
+    proto = loader.load(profile, root, validate=revalidate)
     verify(proto)
     if stage2_lock is not None:
         proto = loader.with_stage2_lock(proto, stage2_lock)
-    design.check(proto)
+    if revalidate:
+        design.check(proto)
     return proto
 
 

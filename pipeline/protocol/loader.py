@@ -24,8 +24,9 @@ SHARED_FILES = ("analysis.yaml", "controllers.yaml", "endpoints.yaml", "gates.ya
                 "noise.yaml", "paper.yaml", "terrain.yaml", "vehicle.yaml")
 
 
-def parse_file(root: Path, rel: str) -> Any:
-    """Parse and schema-validate one protocol file given relative to ``root``."""
+def parse_file(root: Path, rel: str, validate_schema: bool = True) -> Any:
+    """Parse and schema-validate one protocol file given relative to ``root`` (parse only,
+    strictly, if not ``validate_schema``)."""
     path = root / rel
     if not path.is_file():
         raise ProtocolError(str(path), "", "file missing")
@@ -41,8 +42,9 @@ def parse_file(root: Path, rel: str) -> Any:
         raise ProtocolError(str(path), "", "not UTF-8", str(exc)) from exc
     except yaml.YAMLError as exc:
         raise ProtocolError(str(path), "", "not valid YAML", str(exc)) from exc
-    sanity.check_document(document, str(path))
-    validate(document, load_schema(schema_name(rel)), str(path))
+    if validate_schema:
+        sanity.check_document(document, str(path))
+        validate(document, load_schema(schema_name(rel)), str(path))
     return document
 
 
@@ -253,18 +255,23 @@ def available_profiles(root: Path = PROTOCOL_DIR) -> list[str]:
     return sorted(p.stem for p in (root / "profiles").glob("*.yaml"))
 
 
-def load(profile: str, root: Path = PROTOCOL_DIR, stage2_lock: Path | None = None) -> Protocol:
+def load(profile: str, root: Path = PROTOCOL_DIR, stage2_lock: Path | None = None,
+         validate: bool = True) -> Protocol:
     """Parse, validate (schema, then semantics) and return one profile; its located
     conditions are resolved from the stage-2 lock at ``stage2_lock`` (none read if None:
-    every located condition pending)."""
+    every located condition pending).
+
+    ``validate=False`` parses strictly but skips the schema, sanity and semantic checks:
+    only for a caller that then verifies the hash against a freeze made from files that
+    passed them (``freeze.load_frozen``)."""
     root = Path(root)
     prof_rel = f"profiles/{profile}.yaml"
     if not (root / prof_rel).is_file():
         raise ProtocolError(str(root / prof_rel), "", "unknown protocol profile",
                             f"available: {', '.join(available_profiles(root)) or 'none'}")
-    documents = {prof_rel: parse_file(root, prof_rel)}
+    documents = {prof_rel: parse_file(root, prof_rel, validate)}
     for rel in SHARED_FILES:
-        documents[rel] = parse_file(root, rel)
+        documents[rel] = parse_file(root, rel, validate)
     selected = [("studies", s) for s in documents[prof_rel]["studies"]]
     selected += [("claims", c) for c in documents[prof_rel]["claims"]]
     for key, name in selected:
@@ -274,9 +281,10 @@ def load(profile: str, root: Path = PROTOCOL_DIR, stage2_lock: Path | None = Non
             kind = "study" if key == "studies" else "claim family"
             raise ProtocolError(str(root / prof_rel), f"{key}[{index}]", f"unknown {kind}",
                                 f"'{name}': no file {root / rel}")
-        documents[rel] = parse_file(root, rel)
+        documents[rel] = parse_file(root, rel, validate)
     protocol = Protocol(profile, root, documents)
-    rules.check(protocol)
+    if validate:
+        rules.check(protocol)
     return with_stage2_lock(protocol, stage2_lock) if stage2_lock is not None else protocol
 
 

@@ -20,9 +20,6 @@ import provenance
 from pipeline import layout
 from pipeline.records import chain
 
-REBUILD = ("delete it and run again: the workflow rebuilds it and everything made from it "
-           "(a missing record is rebuilt the same way)")
-
 
 def check_result_set(protocol, stage1: list[str] | None = None,
                      workdir: Path = Path(".")) -> chain.ResultChain:

@@ -14,7 +14,8 @@ from pipeline.sessions import embedding, expand
 
 def write_session_spec(protocol, study_id: str, condition_id: str, session: int,
                        out: Path) -> None:
-    """The job of rule ``session_spec``."""
+    """Write the session spec at ``out`` (the first half of rule ``session``'s job,
+    ``pipeline.sessions.job``)."""
     extra, rows = {}, None
     if study_id in protocol.calibrated_studies:
         embedded = embedding.load(protocol, study_id)

@@ -30,10 +30,12 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 from functools import lru_cache
+from typing import TYPE_CHECKING
 
 import numpy as np
-import scipy.optimize
-import scipy.sparse
+
+if TYPE_CHECKING:
+    import scipy.sparse
 
 THETA_HALF_DEFAULT = math.radians(35.0)
 """θ̄: pitch half-width of the interval terminal set (paper Sec. IV), rad."""
@@ -236,6 +238,8 @@ def _lp_structure(n: int) -> tuple[scipy.sparse.csr_array, np.ndarray]:
     a_θ h² (Σ_{k<N} r_k + r_N / 2) (exact for piecewise-linear ω), each with coefficient
     −1 on s as a placeholder.
     """
+    import scipy.sparse  # deferred: scipy costs ~0.4 s of import; only selector runs solve LPs
+
     diff = scipy.sparse.eye_array(n, format="csr") - scipy.sparse.eye_array(
         n, k=-1, format="csr"
     )
@@ -309,6 +313,8 @@ def interval_reachable(
     bounds = [(-b_down / omega_unit, b_up / omega_unit)] * n + [(0.0, None)]
     cost = np.zeros(n + 1)
     cost[-1] = 1.0
+    import scipy.optimize  # deferred: as scipy.sparse in _lp_structure
+
     res = scipy.optimize.linprog(cost, A_ub=a_ub, b_ub=b_ub, bounds=bounds, method="highs")
     if res.status != 0:
         return IntervalResult(False, int(res.status), str(res.message), math.nan, math.nan,

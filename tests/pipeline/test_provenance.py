@@ -1,11 +1,14 @@
 """Parquet provenance helper: metadata round trip, atomic writes, code version."""
 
+import json
+
 import pandas as pd
 import pyarrow as pa
 import pyarrow.parquet as pq
 import pytest
 
 import provenance
+from provenance.code import refresh_code_stamp, source_files, sources_sha256
 
 
 def test_provenance_round_trip_and_no_temp_file(tmp_path):
@@ -48,3 +51,44 @@ def test_code_version_outside_git_is_unknown(tmp_path):
 def test_package_versions_name_the_simulator_stack():
     versions = provenance.package_versions()
     assert {"python", "numpy", "pandas", "pyarrow", "pybullet", "scipy"} <= set(versions)
+
+
+def _package(root):
+    (root / "pkg" / "sub").mkdir(parents=True)
+    (root / "pkg" / "a.py").write_text("A = 1\n")
+    (root / "pkg" / "sub" / "b.py").write_text("B = 2\n")
+    (root / "pkg" / "notes.txt").write_text("not source\n")
+
+
+def test_a_code_stamp_changes_exactly_when_the_sources_do(tmp_path):
+    """Rewritten (and so newer) when a source file's content changes, is added or renamed;
+    untouched when a file is only touched or a non-source file changes."""
+    _package(tmp_path)
+    stamp = tmp_path / "results" / "code" / "pkg.json"
+    assert refresh_code_stamp(stamp, tmp_path, ["pkg"])
+    first = json.loads(stamp.read_text())
+    assert first["files"] == 2 and first["packages"] == ["pkg"]
+    (tmp_path / "pkg" / "a.py").touch()
+    (tmp_path / "pkg" / "notes.txt").write_text("edited\n")
+    assert not refresh_code_stamp(stamp, tmp_path, ["pkg"])
+    hashes = {first["sources_sha256"]}
+    for change in (lambda: (tmp_path / "pkg" / "a.py").write_text("A = 3\n"),
+                   lambda: (tmp_path / "pkg" / "c.py").write_text(""),
+                   lambda: (tmp_path / "pkg" / "c.py").rename(tmp_path / "pkg" / "d.py")):
+        change()
+        assert refresh_code_stamp(stamp, tmp_path, ["pkg"])
+        hashes.add(json.loads(stamp.read_text())["sources_sha256"])
+    assert len(hashes) == 4
+
+
+def test_a_code_stamp_leaves_out_excluded_directories(tmp_path):
+    _package(tmp_path)
+    assert source_files(tmp_path, ["pkg"], ["pkg/sub"]) == ["pkg/a.py"]
+    whole = sources_sha256(tmp_path, source_files(tmp_path, ["pkg"]))
+    assert sources_sha256(tmp_path, ["pkg/a.py"]) != whole
+    (tmp_path / "pkg" / "sub" / "b.py").write_text("B = 5\n")
+    stamp = tmp_path / "stamp.json"
+    refresh_code_stamp(stamp, tmp_path, ["pkg"], ["pkg/sub"])
+    assert not refresh_code_stamp(stamp, tmp_path, ["pkg"], ["pkg/sub"])
+    (tmp_path / "pkg" / "sub" / "b.py").write_text("B = 6\n")
+    assert not refresh_code_stamp(stamp, tmp_path, ["pkg"], ["pkg/sub"])

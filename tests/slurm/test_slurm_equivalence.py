@@ -110,7 +110,7 @@ def test_sessions_ran_as_grouped_slurm_jobs(runs):
         assert Path(path).is_file(), path
         if "/rule_replay/" in path:
             continue
-        group = re.search(r"/group_sessions_([a-z0-9_]+?)_session_session_spec/", path)
+        group = re.search(r"/group_sessions_([a-z0-9_]+?)_session/", path)
         assert group, f"submitted but neither a session group nor a replay: {path}"
         jobs[group[1]] += 1
     assert set(jobs) == set(sessions), (jobs, sessions)

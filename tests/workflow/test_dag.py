@@ -11,8 +11,8 @@ Two states per profile (docs/protocol.md, located conditions):
 - a copy of the repository with a stage-2 lock resolving every pending pick (to the first
   condition of its boundary study): the whole DAG, report included.
 
-In each: every session of every study to build is one ``session`` (and one
-``session_spec``) job, each study has one ``run_table`` job, and the set of rules is the
+In each: every session of every study to build is one ``session`` job (which writes
+its spec too), each study has one ``run_table`` job, and the set of rules is the
 profile's expected one.
 """
 
@@ -37,7 +37,7 @@ STAGE2_LOCK = layout.STAGE2_LOCK
 """The stage-2 lock, relative to the working directory."""
 
 HELPER = Path(__file__).with_name("dag_jobs.py")
-STAGE1_RULES = {"all", "session_spec", "session", "run_table", "boundary_select"}
+STAGE1_RULES = {"all", "session", "run_table", "boundary_select"}
 COMMON_RULES = STAGE1_RULES | {"effects", "calibration_tables", "decisions",
                                "perturbation_audit", "branch_fidelity", "report"}
 FULL_DAG_RULES = {
@@ -81,7 +81,7 @@ def check_dag(jobs: list[dict], proto, profile: str) -> None:
 
     expected = Counter((study, condition, str(session)) for study in studies
                        for condition, session in layout.sessions_of(proto.studies[study]))
-    for rule in ("session", "session_spec"):
+    for rule in ("session",):
         got = Counter((j["wildcards"]["study"], j["wildcards"]["condition"],
                        j["wildcards"]["session"]) for j in jobs if j["rule"] == rule)
         assert got == expected, (
@@ -142,7 +142,7 @@ def test_check_dag_can_fail():
     sessions = [{"study": s, "condition": c, "session": str(n)}
                 for s in sources for c, n in layout.sessions_of(proto.studies[s])]
     good = ([{"rule": "all", "wildcards": {}}]
-            + [{"rule": r, "wildcards": w} for r in ("session", "session_spec") for w in sessions]
+            + [{"rule": r, "wildcards": w} for r in ("session",) for w in sessions]
             + [{"rule": r, "wildcards": {"study": s}}
                for r in ("run_table", "boundary_select") for s in sources])
     check_dag(good, proto, "ci")

@@ -13,7 +13,7 @@ rule perturbation_audit:
         CHECK,
         tables=[layout.CALIBRATION_TABLE.replace("{table}", table)
                 for table in calibration.TABLES],
-        code=SIM_CODE + PIPELINE_CODE,
+        code=CODE["sim_pipeline"],
     output:
         layout.STUDY_PERTURBATION,
     params:
@@ -42,7 +42,7 @@ rule branch_fidelity:
         CHECK,
         tables=[layout.CALIBRATION_TABLE.replace("{table}", table)
                 for table in calibration.TABLES],
-        code=SIM_CODE + PIPELINE_CODE,
+        code=CODE["sim_pipeline"],
     output:
         layout.STUDY_BRANCH_FIDELITY,
     params:

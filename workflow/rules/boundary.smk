@@ -17,7 +17,7 @@ rule boundary_select:
     input:
         CHECK,
         runs=layout.STUDY_RUNS,
-        code=PIPELINE_CODE,
+        code=CODE["pipeline"],
     output:
         layout.STUDY_BOUNDARY,
     params:

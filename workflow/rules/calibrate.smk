@@ -11,7 +11,7 @@ rule calibration_tables:
     input:
         CHECK,
         runs=layout.STUDY_RUNS,
-        code=SIM_CODE + PIPELINE_CODE,
+        code=CODE["sim_pipeline"],
     output:
         **{table: layout.CALIBRATION_TABLE.replace("{table}", table)
            for table in calibration.TABLES},
@@ -41,7 +41,7 @@ rule gate_table:
     input:
         CHECK,
         runs=layout.STUDY_RUNS,
-        code=PIPELINE_CODE,
+        code=CODE["pipeline"],
     output:
         layout.CALIBRATION_TABLE.replace("{table}", gatetable.TABLE),
     params:

@@ -26,17 +26,28 @@ CHECK = layout.CHECK.format(profile=PROFILE)
 ID_PATTERN = "[a-z][a-z0-9_]*"
 
 
-def code_files(*patterns):
-    """The source files a rule's output depends on: a changed file reruns the rule (the
-    default mtime trigger), so results never lag behind the code that made them."""
-    return sorted({str(p) for pattern in patterns for p in Path(".").glob(pattern)})
+CODE_SETS = {
+    "pipeline": ("pipeline", "provenance"),
+    "sim_pipeline": ("sim", "pipeline", "provenance"),
+    "analysis_pipeline": ("analysis", "pipeline", "provenance"),
+    "report": ("analysis", "pipeline", "provenance"),
+}
+"""The source packages each code stamp covers; every stamp but ``report`` leaves out
+``pipeline/report/``, so editing the report code redraws the report only."""
 
 
-PROVENANCE_CODE = code_files("provenance/**/*.py")
-SIM_CODE = code_files("sim/**/*.py") + PROVENANCE_CODE
-ANALYSIS_CODE = code_files("analysis/**/*.py")
-REPORT_CODE = code_files("pipeline/report/**/*.py")
-PIPELINE_CODE = sorted(set(code_files("pipeline/**/*.py")) - set(REPORT_CODE)) + PROVENANCE_CODE
+def code_stamp(name):
+    """The code stamp ``name`` (results/code/<name>.json), refreshed now: the one code input
+    of a rule. It is rewritten only when the content of its packages changes, which reruns
+    the rules that depend on it (by modification time), so results never lag behind the
+    code that made them (provenance.code)."""
+    path = layout.CODE_STAMP.format(name=name)
+    exclude = () if name == "report" else ("pipeline/report",)
+    provenance.refresh_code_stamp(Path(path), Path("."), CODE_SETS[name], exclude)
+    return path
+
+
+CODE = {name: code_stamp(name) for name in CODE_SETS}
 
 
 def log_file(stage, name):

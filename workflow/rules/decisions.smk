@@ -8,7 +8,7 @@ rule decisions:
     input:
         CHECK,
         runs=layout.STUDY_RUNS,
-        code=SIM_CODE + PIPELINE_CODE,
+        code=CODE["sim_pipeline"],
     output:
         layout.STUDY_DECISIONS,
     params:

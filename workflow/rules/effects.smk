@@ -9,7 +9,7 @@ rule effects:
     input:
         CHECK,
         runs=layout.STUDY_RUNS,
-        code=ANALYSIS_CODE + PIPELINE_CODE,
+        code=CODE["analysis_pipeline"],
     output:
         layout.STUDY_EFFECTS,
     params:
@@ -34,7 +34,7 @@ rule cross_study_effects:
     input:
         CHECK,
         runs=family_runs,
-        code=ANALYSIS_CODE + PIPELINE_CODE,
+        code=CODE["analysis_pipeline"],
     output:
         layout.FAMILY_EFFECTS,
     params:

@@ -8,7 +8,7 @@ rule run_table:
         CHECK,
         runs=study_inputs(layout.SESSION_RUNS),
         traces=study_inputs(layout.SESSION_TRACE),
-        code=ANALYSIS_CODE + PIPELINE_CODE,
+        code=CODE["analysis_pipeline"],
     output:
         layout.STUDY_RUNS,
     params:

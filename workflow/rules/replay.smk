@@ -19,7 +19,7 @@ rule replay:
         CHECK,
         spec=replay_spec,
         runs=layout.STUDY_RUNS,
-        code=SIM_CODE + PIPELINE_CODE,
+        code=CODE["sim_pipeline"],
     output:
         report(layout.REPLAY, caption="../report/replay.rst", category="Replays",
                subcategory="{study}", labels=replay_labels),

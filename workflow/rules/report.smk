@@ -27,7 +27,7 @@ rule report:
         branch_fidelity=expand(layout.STUDY_BRANCH_FIDELITY,
                                study=PROTOCOL.branch_fidelity_studies),
         replays=REPLAYS,
-        code=ANALYSIS_CODE + PIPELINE_CODE + REPORT_CODE,
+        code=CODE["report"],
     output:
         md=report(layout.REPORT, caption="../report/report_md.rst", category="Report",
                   subcategory="Reviewer report", labels={"format": "Markdown"}),

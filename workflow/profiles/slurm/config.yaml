@@ -1,7 +1,7 @@
 # Slurm execution (snakemake-executor-plugin-slurm):
 #   snakemake --workflow-profile workflow/profiles/slurm
 # Sessions are short (seconds to a few minutes) single-core jobs: they run in groups of
-# `group-components` sessions per slurm job, spec + simulation together, so the
+# `group-components` sessions per slurm job (each builds its spec, then simulates it), so the
 # scheduler is not flooded with tiny jobs. The two site-specific fields are marked EDIT
 # below (slurm_partition, slurm_account); nothing else needs changing (README, "Running on
 # a cluster").
@@ -24,10 +24,9 @@ default-resources:
 # calibration tables, the specs of the selector studies it calibrates, so one group over
 # all sessions would depend on itself (Snakemake refuses such a DAG).
 groups:
-  session_spec: "sessions_{study}"
   session: "sessions_{study}"
 group-components:
-  "sessions_{study}": 16      # 16 sessions (spec + sim pairs) per slurm job
+  "sessions_{study}": 16      # 16 sessions per slurm job
 set-resources:
   session:
     mem_mb: 1500
