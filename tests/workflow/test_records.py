@@ -183,10 +183,13 @@ CORRUPTED_KINDS = {
     "edited run table": (TAMPERED_KINDS["run table"], _edit_keeping_metadata,
                          "content hash differs"),
 }
-FIRST_READER = {"truncated session records": "run_table", "truncated session spec": "session",
-                "edited run table": "effects"}
-"""The rule of the first job that reads each changed record once its newer modification
-time reruns the jobs made from it."""
+READERS = {"truncated session records": {"run_table"},
+           "truncated session spec": {"all"},
+           "edited run table": {"effects", "cross_study_effects"}}
+"""The rules whose jobs read each changed record first once its newer modification time
+reruns the jobs made from it (two of them may run at once on two cores). The spec is an
+output of its session job, read by no job but a replay (none of this session) and the
+verification."""
 
 
 @pytest.mark.case("tampered records")
@@ -196,7 +199,8 @@ def test_a_record_changed_after_the_run_is_refused_by_name(ci_run, tmp_path, kin
     """Changed in place after the run. With its modification time kept (a copy that keeps
     times, bit rot), Snakemake sees every output as up to date and would rebuild nothing:
     the verification that ends the run refuses the record by name. With a new one, the
-    first job that reads it refuses it by name and rule."""
+    first job that reads it refuses it by name and rule (for a spec, which only a replay
+    reads, the verification)."""
     workdir = _finished_copy(ci_run, tmp_path / "changed")
     path, change, says = CORRUPTED_KINDS[kind]
     times = (workdir / path).stat()
@@ -211,7 +215,8 @@ def test_a_record_changed_after_the_run_is_refused_by_name(ci_run, tmp_path, kin
         assert ("(read by rule all, `python -m pipeline verify`); delete it and run again"
                 in output), output
     else:
-        assert f"(read by rule {FIRST_READER[kind]}, `python -m " in output, output
+        readers = set(re.findall(r"\(read by rule (\w+), `python -m ", output))
+        assert readers and readers <= READERS[kind], output
 
 
 @pytest.mark.case("tampered records")

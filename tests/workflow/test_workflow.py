@@ -370,7 +370,9 @@ def test_second_run_does_nothing_but_verify(ci_run):
 def test_removed_session_is_redone_alone(ci_run):
     tables = read_tables(ci_run)
     key = _sessions(ci_run)[0]
-    removed = _session_files(*key)
+    # the session job writes its spec, records and trace together
+    removed = [*_session_files(*key), layout.SESSION_SPEC.format(
+        study=key[0], condition=key[1], session=key[2])]
     for path in [*removed, layout.STUDY_RUNS.format(study=key[0]),
                  layout.STUDY_EFFECTS.format(study=key[0]), layout.REPORT]:
         (ci_run / path).unlink()
@@ -394,8 +396,8 @@ def test_a_session_run_alone_writes_the_records_it_writes_after_others(ci_run, t
     keys = {"study": "ci_jump", "condition": "a20_r1_v8", "session": 2}
     targets = [template.format(**keys) for template in
                (layout.SESSION_SPEC, layout.SESSION_RUNS, layout.SESSION_TRACE)]
-    done = subprocess.run([*SNAKEMAKE, *CI, *targets], cwd=workdir, capture_output=True,
-                          text=True, timeout=600)
+    done = subprocess.run([*SNAKEMAKE, *targets, *CI], cwd=workdir, capture_output=True,
+                          text=True, timeout=600)   # targets first: --config takes the rest
     assert done.returncode == 0, done.stdout + done.stderr
     assert sorted(p.relative_to(workdir).as_posix()
                   for p in (workdir / "results").rglob("*.parquet")) == sorted(targets[1:])

@@ -40,14 +40,12 @@ def code_stamp(name):
     """The code stamp ``name`` (results/code/<name>.json), refreshed now: the one code input
     of a rule. It is rewritten only when the content of its packages changes, which reruns
     the rules that depend on it (by modification time), so results never lag behind the
-    code that made them (provenance.code)."""
+    code that made them (provenance.code). Refreshed in protocol.smk, after the protocol
+    passed its checks, so that a refused protocol writes nothing."""
     path = layout.CODE_STAMP.format(name=name)
     exclude = () if name == "report" else ("pipeline/report",)
     provenance.refresh_code_stamp(Path(path), Path("."), CODE_SETS[name], exclude)
     return path
-
-
-CODE = {name: code_stamp(name) for name in CODE_SETS}
 
 
 def log_file(stage, name):
