@@ -65,10 +65,11 @@ onsuccess:
 rule all:
     """The default target, ending every invocation with the verification of the result set
     (pipeline.records.verify.check_result_set; a rule with a shell and no output always
-    runs). While a located pick is pending: stage 1 of boundary location. Else every
-    output of the profile and every record it stands on (pipeline.records.chain.expected_records), so that
-    a deleted intermediate is rebuilt with everything made from it, and a record changed
-    in place is refused by name instead of being passed over as up to date."""
+    runs). While a located pick is pending: stage 1 of boundary location. Else the report
+    and every record it stands on (pipeline.records.chain.expected_records: every table
+    the report reads and every session's spec, records and trace), so that a deleted
+    intermediate is rebuilt with everything made from it, and a record changed in place is
+    refused by name instead of being passed over as up to date."""
     default_target: True
     localrule: True
     input:
@@ -77,13 +78,6 @@ rule all:
         layout.REPORT_HTML,
         layout.REPORT_RECORDS,
         expected_records(PROTOCOL),
-        expand(layout.CALIBRATION_TABLE, study=PROTOCOL.calibration_studies,
-               table=calibration.TABLES),
-        expand(layout.CALIBRATION_TABLE, study=PROTOCOL.gate_studies, table=gatetable.TABLE),
-        expand(layout.STUDY_DECISIONS, study=PROTOCOL.selector_studies),
-        expand(layout.STUDY_PERTURBATION, study=PROTOCOL.perturbation_studies),
-        expand(layout.STUDY_BRANCH_FIDELITY, study=PROTOCOL.branch_fidelity_studies),
-        expand(layout.STUDY_BOUNDARY, study=PROTOCOL.boundary_studies),
         ],
     params:
         python=PYTHON,

@@ -54,7 +54,6 @@ from pipeline.protocol import PROTOCOL_DIR, freeze
 from pipeline.protocol.errors import ProtocolError
 from provenance import ProvenanceError
 
-SELECTOR_TABLES = layout.SELECTOR_TABLES
 REBUILD = ("delete it and run again: the workflow rebuilds it and everything made from it "
            "(a missing record is rebuilt the same way)")
 """What a refusal of the end-of-run verification (``verify``) tells the user to do."""
@@ -94,8 +93,7 @@ def cmd_report(args, proto) -> None:
 
 def cmd_verify(args, proto) -> None:
     """Verify the whole result set as a hash chain (the end of every workflow run)."""
-    result = stage("pipeline.records.verify", "check_result_set")(proto, args.stage1)
-    print(stage("pipeline.records.verify", "summary")(result))
+    print(stage("pipeline.records.verify", "check_result_set")(proto, args.stage1).summary())
 
 
 def cmd_boundary(args, proto) -> None:
@@ -134,8 +132,9 @@ COMMANDS = {
         ("study",), "run_table", "assemble a study's run table"),
     "calibrate": Command(
         job("pipeline.calibration.selector_tables:write_tables",
-            lambda f, a, p: f(p, a.study, a.runs, {t: getattr(a, t) for t in SELECTOR_TABLES})),
-        ("study", "runs", *SELECTOR_TABLES), "calibration_tables",
+            lambda f, a, p: f(p, a.study, a.runs,
+                              {t: getattr(a, t) for t in layout.SELECTOR_TABLES})),
+        ("study", "runs", *layout.SELECTOR_TABLES), "calibration_tables",
         "build a calibration study's selector tables"),
     "gatetable": Command(
         job("pipeline.calibration.gatetable:write_gate_table",
@@ -194,7 +193,7 @@ def parser() -> argparse.ArgumentParser:
         for arg in command.args:
             p.add_argument(f"--{arg}", required=True,
                            type=int if arg in ("session", "pair") else Path
-                           if arg in ("runs", "spec", "trace", *SELECTOR_TABLES) else str)
+                           if arg in ("runs", "spec", "trace", *layout.SELECTOR_TABLES) else str)
         if name == "cross-effects":
             p.add_argument("--runs", required=True, nargs="+", type=Path,
                            help="the run table of every study of the family")

@@ -45,6 +45,12 @@ class ResultChain:
         return {kind: kinds[kind] for kind in ("session specs", "session records",
                                                "session traces", "tables") if kinds[kind]}
 
+    def summary(self) -> str:
+        """One line: the records verified by kind, and the root hash."""
+        counts = ", ".join(f"{n} {kind}" for kind, n in self.counts().items())
+        return (f"result set verified: {len(self.files)} records ({counts}); "
+                f"root hash {self.root_sha256}")
+
 
 def _kind(path: str) -> str:
     if path.startswith(layout.SESSION_SPEC.split("{")[0]):

@@ -48,9 +48,3 @@ def check_result_set(protocol, stage1: list[str] | None = None,
             f"{result.root_sha256}: the report was made from other records")
     return result
 
-
-def summary(result: chain.ResultChain) -> str:
-    """One line: the records verified by kind, and the root hash."""
-    counts = ", ".join(f"{n} {kind}" for kind, n in result.counts().items())
-    return (f"result set verified: {len(result.files)} records ({counts}); "
-            f"root hash {result.root_sha256}")

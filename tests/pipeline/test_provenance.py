@@ -8,6 +8,8 @@ import pyarrow.parquet as pq
 import pytest
 
 import provenance
+from pipeline import layout
+from pipeline.records.chain import ResultChain
 from provenance.code import refresh_code_stamp, source_files, sources_sha256
 
 
@@ -92,3 +94,15 @@ def test_a_code_stamp_leaves_out_excluded_directories(tmp_path):
     assert not refresh_code_stamp(stamp, tmp_path, ["pkg"], ["pkg/sub"])
     (tmp_path / "pkg" / "sub" / "b.py").write_text("B = 6\n")
     assert not refresh_code_stamp(stamp, tmp_path, ["pkg"], ["pkg/sub"])
+
+
+def test_the_verified_result_set_counts_its_records_by_kind():
+    keys = {"study": "s", "condition": "c", "session": 1}
+    files = {layout.SESSION_SPEC.format(**keys): "1", layout.SESSION_RUNS.format(**keys): "2",
+             layout.SESSION_TRACE.format(**keys): "3", layout.STUDY_RUNS.format(study="s"): "4",
+             layout.STUDY_EFFECTS.format(study="s"): "5"}
+    result = ResultChain(files, "f" * 64)
+    assert result.counts() == {"session specs": 1, "session records": 1, "session traces": 1,
+                               "tables": 2}
+    assert result.summary() == ("result set verified: 5 records (1 session specs, 1 session "
+                                f"records, 1 session traces, 2 tables); root hash {'f' * 64}")

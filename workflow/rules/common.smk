@@ -27,13 +27,14 @@ ID_PATTERN = "[a-z][a-z0-9_]*"
 
 
 CODE_SETS = {
-    "pipeline": ("pipeline", "provenance"),
-    "sim_pipeline": ("sim", "pipeline", "provenance"),
-    "analysis_pipeline": ("analysis", "pipeline", "provenance"),
-    "report": ("analysis", "pipeline", "provenance"),
+    "pipeline": (("pipeline", "provenance"), ("pipeline/report",)),
+    "sim_pipeline": (("sim", "pipeline", "provenance"), ("pipeline/report",)),
+    "analysis_pipeline": (("analysis", "pipeline", "provenance"), ("pipeline/report",)),
+    "report": (("analysis", "pipeline", "provenance"), ()),
 }
-"""The source packages each code stamp covers; every stamp but ``report`` leaves out
-``pipeline/report/``, so editing the report code redraws the report only."""
+"""The source packages each code stamp covers, and the directories it leaves out: every
+stamp but ``report`` leaves out ``pipeline/report/``, so editing the report code redraws
+the report only."""
 
 
 def code_stamp(name):
@@ -43,8 +44,8 @@ def code_stamp(name):
     code that made them (provenance.code). Refreshed in protocol.smk, after the protocol
     passed its checks, so that a refused protocol writes nothing."""
     path = layout.CODE_STAMP.format(name=name)
-    exclude = () if name == "report" else ("pipeline/report",)
-    provenance.refresh_code_stamp(Path(path), Path("."), CODE_SETS[name], exclude)
+    packages, exclude = CODE_SETS[name]
+    provenance.refresh_code_stamp(Path(path), Path("."), packages, exclude)
     return path
 
 
