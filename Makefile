@@ -5,6 +5,7 @@ PYTHON ?= python3
 VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.lock-installed
+NATIVE := $(VENV)/.native-built
 PROFILE ?= default
 PROTOCOL ?= default
 PROTOCOL_DIR ?= protocol
@@ -19,41 +20,47 @@ $(STAMP): requirements.lock
 	$(BIN)/pip check
 	touch $(STAMP)
 
+# The compiled force kernel (sim/native/forces.c) into .venv's site-packages; sim refuses a
+# build from another source (docs/platform.md, compiled force kernel).
+$(NATIVE): $(STAMP) sim/native/forces.c sim/native/build.py
+	$(BIN)/python -m sim.native.build
+	touch $(NATIVE)
+
 # Two invocations: the first locks stage 1 of boundary location (results/stage2.lock)
 # when a located condition waits for it, the second builds the rest (a no-op if done).
 # The ci test profile: make run PROTOCOL=ci PROTOCOL_DIR=tests/protocol
-run: $(STAMP)
+run: $(NATIVE)
 	$(BIN)/snakemake --workflow-profile workflow/profiles/$(PROFILE) --cores $(CORES) \
 	  --config protocol_profile=$(PROTOCOL) protocol_dir=$(PROTOCOL_DIR)
 	$(BIN)/snakemake --workflow-profile workflow/profiles/$(PROFILE) --cores $(CORES) \
 	  --config protocol_profile=$(PROTOCOL) protocol_dir=$(PROTOCOL_DIR)
 
-test: $(STAMP)
+test: $(NATIVE)
 	$(BIN)/pytest -m "not slow and not slurm" -n auto --dist loadfile
 
-test-all: $(STAMP)
+test-all: $(NATIVE)
 	$(BIN)/pytest -m "not slurm" -n auto --dist loadfile
 
 # Only the robustness cases (tests marked case: malformed protocols, tampered records,
 # kill -9 trials, ...); the run ends with their count, as make test's does.
-cases: $(STAMP)
+cases: $(NATIVE)
 	$(BIN)/pytest -m "case and not slurm" -n auto --dist loadfile
 
-test-slurm: $(STAMP)
+test-slurm: $(NATIVE)
 	tools/test_slurm.sh
 
-lint: $(STAMP)
+lint: $(NATIVE)
 	$(BIN)/ruff check .
 
-bench: $(STAMP)
+bench: $(NATIVE)
 	$(BIN)/python benchmarks/bench_sim.py
 	$(BIN)/python benchmarks/bench_stats.py
 	$(BIN)/python benchmarks/bench_pipeline.py
 
-freeze: $(STAMP)
+freeze: $(NATIVE)
 	$(BIN)/python -m pipeline --protocol-dir $(PROTOCOL_DIR) freeze $(if $(REASON),--reason "$(REASON)")
 
-unlock: $(STAMP)
+unlock: $(NATIVE)
 	$(BIN)/snakemake --workflow-profile workflow/profiles/$(PROFILE) --unlock \
 	  --config protocol_profile=$(PROTOCOL) protocol_dir=$(PROTOCOL_DIR)
 

@@ -16,15 +16,21 @@ from pathlib import Path
 
 from provenance.parquet import atomic_write_bytes
 
+SOURCE_SUFFIXES = (".py", ".c")
+"""What a stamp covers: the Python sources and the C source of the compiled force kernel
+(sim/native/forces.c; the built module is checked against it when loaded)."""
+
 
 def source_files(root: Path, packages: Iterable[str], exclude: Iterable[str] = ()
                  ) -> list[str]:
-    """The ``*.py`` files of ``packages`` (directories relative to ``root``), without those
-    under an ``exclude`` directory, as sorted POSIX paths relative to ``root``."""
+    """The source files (``SOURCE_SUFFIXES``) of ``packages`` (directories relative to
+    ``root``), without those under an ``exclude`` directory, as sorted POSIX paths relative
+    to ``root``."""
     root = Path(root)
     skipped = tuple(f"{e.rstrip('/')}/" for e in exclude)
     files = {p.relative_to(root).as_posix() for package in packages
-             for p in (root / package).rglob("*.py")}
+             for p in (root / package).rglob("*") if p.suffix in SOURCE_SUFFIXES
+             and p.is_file()}
     return sorted(f for f in files if not f.startswith(skipped))
 
 

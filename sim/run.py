@@ -75,20 +75,34 @@ def _tunnelling(s: State, spec: RunSpec) -> bool:
     return s.pos[2] < terrain.surface_height(s.pos[0])
 
 
+def target_speed(spec: RunSpec) -> float:
+    """The approach's target speed (m/s): the entry speed with the nuisance offsets."""
+    nz = spec.nuisance
+    return max(0.0, spec.entry_speed_mps + nz["entry_speed_offset_mps"] + nz["speed_bias_mps"])
+
+
+def start_world(client: int, spec: RunSpec, forces: str = "compiled") -> World:
+    """The run's world in connection ``client``, the car placed at its start, rolling at
+    the target speed (what a run starts from; benchmarks/bench_sim.py replays from it)."""
+    nz = spec.nuisance
+    world = World(client, spec.vehicle, spec.terrain, spec.physics_dt_s, spec.substeps,
+                  friction_scale=nz["friction_scale"], damper_scale=nz["damper_scale"],
+                  forces=forces)
+    world.place(spec.terrain.start_x + nz["start_offset_m"], target_speed(spec))
+    return world
+
+
 class _Loop:
     """State of one run's control loop."""
 
-    def __init__(self, client: int, spec: RunSpec, on_step: StepHook | None = None):
+    def __init__(self, client: int, spec: RunSpec, on_step: StepHook | None = None,
+                 forces: str = "compiled"):
         self.spec = spec
         self.on_step = on_step
-        veh, ter, nz = spec.vehicle, spec.terrain, spec.nuisance
+        veh, ter = spec.vehicle, spec.terrain
         self.veh, self.ter = veh, ter
-        self.world = World(client, veh, ter, spec.physics_dt_s, spec.substeps,
-                           friction_scale=nz["friction_scale"], damper_scale=nz["damper_scale"])
-        target = max(0.0, spec.entry_speed_mps + nz["entry_speed_offset_mps"]
-                     + nz["speed_bias_mps"])
-        self.world.place(ter.start_x + nz["start_offset_m"], target)
-        self.speed = SpeedController(veh, target)
+        self.world = start_world(client, spec, forces)
+        self.speed = SpeedController(veh, target_speed(spec))
         #: latch lead time (s): the arm's controller.params.t_act_s, else the vehicle's
         self.t_act_s = (spec.params["t_act_s"] if spec.params["t_act_s"] is not None
                         else veh.approach["t_act_s"])
@@ -274,13 +288,15 @@ class _Loop:
             k += 1
 
 
-def execute(client: int, spec: RunSpec, raw: dict, on_step: StepHook | None = None) -> Run:
+def execute(client: int, spec: RunSpec, raw: dict, on_step: StepHook | None = None,
+            forces: str = "compiled") -> Run:
     """Run ``spec`` in connection ``client``; blow-ups end the run, never the session.
 
-    ``on_step`` (optional, read-only) observes every step; without it nothing changes."""
+    ``on_step`` (optional, read-only) observes every step; without it nothing changes.
+    ``forces``: the form of the force laws (sim.world.World)."""
     loop = None
     try:
-        loop = _Loop(client, spec, on_step)
+        loop = _Loop(client, spec, on_step, forces)
         loop.run()
         events = loop.events
     except Exception as exc:   # a run that blows up is recorded, never raised

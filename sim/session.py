@@ -14,13 +14,24 @@ from collections.abc import Mapping
 
 import pybullet as pb
 
+from sim.native import load as load_native
 from sim.run import Run, StepHook, execute
 from sim.spec import RunSpec, parse_run_spec
+from sim.world import FORCE_FORMS
 
 
 class Session:
-    def __init__(self, nuisance: Mapping | None = None):
+    """``forces``: the form of the per-sub-step force laws, ``"compiled"`` (sim.native;
+    loaded here, so a missing or stale build stops the session before its first run
+    instead of failing every run) or ``"python"`` (sim.physics.forces; bit-identical)."""
+
+    def __init__(self, nuisance: Mapping | None = None, forces: str = "compiled"):
+        if forces not in FORCE_FORMS:
+            raise ValueError(f"forces: must be one of {sorted(FORCE_FORMS)}, got {forces!r}")
+        if forces == "compiled":
+            load_native()
         self.nuisance = dict(nuisance or {})
+        self.forces = forces
         self.client = pb.connect(pb.DIRECT)
 
     def validate(self, spec: Mapping) -> RunSpec:
@@ -29,7 +40,7 @@ class Session:
 
     def run(self, spec: Mapping, on_step: StepHook | None = None) -> Run:
         """Run one spec; ``on_step`` (optional) observes every step (sim.run.StepHook)."""
-        return execute(self.client, self.validate(spec), dict(spec), on_step)
+        return execute(self.client, self.validate(spec), dict(spec), on_step, self.forces)
 
     def close(self) -> None:
         if self.client is not None:

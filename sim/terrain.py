@@ -27,10 +27,11 @@ from pathlib import Path
 import numpy as np
 import yaml
 
+from sim.native import load as load_native
+
 TERRAIN_YAML = Path(__file__).resolve().parents[1] / "protocol" / "terrain.yaml"
 PROFILES = ("flat", "tabletop", "kicker")
-_BUCKET_M = 0.5     # x strip of the nearest-point search
-_REACH_M = 1.0      # the search is exact within this distance of the surface
+_REACH_M = 1.0      # the nearest-point search is exact within this distance of the surface
 
 
 @functools.cache
@@ -63,6 +64,9 @@ class Terrain:
     lip_x: float | None              # ramp termination (top of the back face); None on flat
     width: float
     theta_surf: float = 0.0          # landing-surface pitch (flat landing)
+    washboard_points: int = 0        # points of ``points`` before the fillet
+    fillet_facets: int = 0
+    lip_facets: int = 0
 
     fillet_start_x: float = 0.0
 
@@ -98,58 +102,68 @@ class Terrain:
         return arr[:, 0], arr[:, 1]
 
     @functools.cached_property
-    def _segment_buckets(self) -> dict[int, tuple[tuple[float, ...], ...]]:
-        """Profile segments (x0, z0, dx, dz, 1/length²) near each ``_BUCKET_M`` wide strip
-        of x: every segment within ``_REACH_M`` of the strip (ground either side, ramp
-        surface, back face).  Outside the buckets the profile is the plane z = 0."""
+    def search(self):
+        """The nearest-point search: the compiled ``Profile`` of ``sim.native`` over
+        ``segments``, with where to look for candidates."""
         if self.lip_x is None:
-            return {}
-        x_first = self.points[0][0]
-        rows = [(x_first - 2.0 * _REACH_M, 0.0), *self.points, (self.lip_x, 0.0),
+            return load_native().Profile((), (), (), None, 0.0, 0.0)
+        segments = self.segments
+        nw, nf, nl = self.washboard_points, self.fillet_facets, self.lip_facets
+        face = nw + nf + 1
+        arcs = [(nw + 1, nf, 0.0, self.fillet_radius, self.fillet_radius, 1.0, -1.0, 0.0,
+                 self.angle / nf)]
+        if nl:
+            x1, z1 = self.points[nw + nf + 1]
+            r, sweep = self.lip_radius, self.lip_arc / self.lip_radius
+            arcs.append((face + 1, nl, x1 + r * math.sin(self.angle),
+                         z1 - r * math.cos(self.angle), r, -1.0, 1.0, self.angle, -sweep / nl))
+        strip = None
+        if nw:
+            _, lam, count = self.washboard
+            strip = (1, nw, -count * lam, lam * count / nw)
+        singles = (0, face, len(segments) - 2, len(segments) - 1)
+        return load_native().Profile(segments, singles, arcs, strip,
+                                     self.points[0][0] - 2.0 * _REACH_M,
+                                     self.lip_x + 2.0 * _REACH_M)
+
+    @functools.cached_property
+    def segments(self) -> tuple[tuple[float, float, float, float, float], ...]:
+        """The profile as segments (x0, z0, dx, dz, 1/length²) in order: the ground before
+        the ramp (``2 _REACH_M`` long), the washboard, the fillet facets, the face, the lip
+        facets, the back face, the ground after it (``2 _REACH_M``).  Beyond them the
+        profile is the plane z = 0, more than ``2 _REACH_M`` from the ramp."""
+        if self.lip_x is None:
+            return ()
+        rows = [(self.points[0][0] - 2.0 * _REACH_M, 0.0), *self.points, (self.lip_x, 0.0),
                 (self.lip_x + 2.0 * _REACH_M, 0.0)]
-        buckets: dict[int, list] = {}
+        out = []
         for (x0, z0), (x1, z1) in itertools.pairwise(rows):
             dx, dz = x1 - x0, z1 - z0
-            seg = (x0, z0, dx, dz, 1.0 / (dx * dx + dz * dz))
-            lo = math.floor((min(x0, x1) - _REACH_M) / _BUCKET_M)
-            hi = math.floor((max(x0, x1) + _REACH_M) / _BUCKET_M)
-            for key in range(lo, hi + 1):
-                buckets.setdefault(key, []).append(seg)
-        lo = math.floor((x_first - _REACH_M) / _BUCKET_M)
-        hi = math.floor((self.lip_x + _REACH_M) / _BUCKET_M)
-        return {key: tuple(segs) for key, segs in buckets.items() if lo <= key <= hi}
+            out.append((x0, z0, dx, dz, 1.0 / (dx * dx + dz * dz)))
+        return tuple(out)
 
     def nearest_point(self, x: float, z: float) -> tuple[float, float, float]:
         """Nearest profile point (px, pz) to (x, z) and the signed distance to it (m,
         negative inside the ramp), exact within ``_REACH_M`` of the surface (the tyre
-        contact search).
+        contact search); the plane z = 0 beyond the ends of ``segments``.
+
+        Constant time (``sim/native/forces.c``): the candidates are the single segments
+        (ground either side, face, back face), the fillet and lip facets about the point's
+        angle from the arc's centre and their neighbours, and the washboard facets within
+        the distance found so far; ties go to the earlier segment in profile order, so the
+        result is that of a scan of every segment (tests/sim/test_terrain.py, on a dense
+        grid).
 
         The ramp is the region under its top surface (a height field with a vertical back
         face), so the sign is that of z − h(x), h the height of the top surface at x (the
-        segment that spans x; the plane outside the ramp).  The side of the *nearest*
-        segment is not the sign: where the nearest point is the lip vertex, the face
-        segment and the back face tie, and a point past the lip below the face's
-        extension lies to the face's right although it is in the air.  That misread once
-        turned a wheel 1.3 m above the landing plane into a 1.3 m tyre deflection
+        first segment in profile order that spans x; the plane outside the ramp).  The
+        side of the *nearest* segment is not the sign: where the nearest point is the lip
+        vertex, the face segment and the back face tie, and a point past the lip below the
+        face's extension lies to the face's right although it is in the air.  That misread
+        once turned a wheel 1.3 m above the landing plane into a 1.3 m tyre deflection
         (docs/platform.md, "Terrain").
         """
-        segs = self._segment_buckets.get(math.floor(x / _BUCKET_M))
-        if segs is None:
-            return x, 0.0, z
-        best = (math.inf, x, 0.0)
-        above = None
-        for x0, z0, dx, dz, inv_len2 in segs:
-            ex, ez = x - x0, z - z0
-            if above is None and 0.0 < dx and 0.0 <= ex <= dx:
-                above = ez * dx >= dz * ex               # z ≥ h(x), first segment spanning x
-            t = min(1.0, max(0.0, (ex * dx + ez * dz) * inv_len2))
-            px, pz = x0 + t * dx, z0 + t * dz
-            d2 = (x - px) ** 2 + (z - pz) ** 2
-            if d2 < best[0]:
-                best = (d2, px, pz)
-        d2, px, pz = best
-        dist = math.sqrt(d2)
-        return px, pz, -dist if above is False else dist
+        return self.search.nearest_point(x, z)
 
     def mesh(self) -> tuple[list[list[float]], list[int]]:
         """Vertices and triangle indices of the ramp (top surface and back face).
@@ -189,12 +203,13 @@ def build_terrain(t: Mapping, mesh: Mapping) -> Terrain:
     pts: list[tuple[float, float]] = []
     wb = t.get("washboard")
     washboard = None
+    n_w = n_l = 0
     if wb:
         amp, lam, count = float(wb["amplitude_m"]), float(wb["wavelength_m"]), int(wb["count"])
         washboard = (amp, lam, count)
-        n = int(mesh["washboard_points_per_wavelength"]) * count
-        for k in range(n):
-            x = -count * lam + k * lam * count / n
+        n_w = int(mesh["washboard_points_per_wavelength"]) * count
+        for k in range(n_w):
+            x = -count * lam + k * lam * count / n_w
             pts.append((x, amp * 0.5 * (1.0 - math.cos(2.0 * math.pi * x / lam))))
     n_f = _arc_steps(alpha, facet)
     for k in range(n_f + 1):
@@ -220,7 +235,8 @@ def build_terrain(t: Mapping, mesh: Mapping) -> Terrain:
         lip_radius=t.get("lip_radius_m"), lip_arc=t.get("lip_arc_m"),
         runup=float(t["runup_m"]), gap=float(t["gap_m"]), washboard=washboard,
         points=tuple(pts), face_start_x=face_start_x, lip_x=pts[-1][0],
-        width=float(mesh["width_m"]))
+        width=float(mesh["width_m"]), washboard_points=n_w, fillet_facets=n_f,
+        lip_facets=n_l)
 
 
 def face_rise_m(t: Mapping) -> float:

@@ -24,13 +24,16 @@ from dataclasses import dataclass
 
 import pybullet as pb
 
-from sim.physics import aero, motor, tyre, wheel_drag
+from sim.physics.forces import ForceLaws, compiled
 from sim.terrain import Terrain
 from sim.vehicle import CORNERS, GRAVITY_MPS2, Vehicle, urdf_path
 
 # Contact penetration recovery (Bullet default 0.2).  0.01 brings the 35°/13 m/s takeoff
 # speed at 1 ms within 0.41 % of 0.5 ms (1.10 % at the default); docs/platform.md.
 CONTACT_ERP = 0.01
+
+FORCE_FORMS = {"compiled": compiled, "python": ForceLaws}
+"""The two forms of the per-sub-step force laws (``World(forces=...)``)."""
 
 
 @dataclass(frozen=True)
@@ -75,19 +78,20 @@ class World:
     ``friction_scale`` and ``damper_scale`` are session-level nuisance (drawn once per
     session; docs/protocol.md, seeds and nuisance): they
     scale the wheel friction and the damper rate.  ``gravity`` is configurable so the
-    momentum-exchange test can fly the car in zero g.
+    momentum-exchange test can fly the car in zero g.  ``forces`` picks the form of the
+    per-sub-step force laws: ``"compiled"`` (sim.native, the default) or ``"python"``
+    (sim.physics.forces.ForceLaws); a run is bit-identical with either.
     """
 
     def __init__(self, client: int, vehicle: Vehicle, terrain: Terrain, physics_dt: float,
                  substeps: int, friction_scale: float = 1.0, damper_scale: float = 1.0,
-                 gravity: float = GRAVITY_MPS2):
+                 gravity: float = GRAVITY_MPS2, forces: str = "compiled"):
         self.client = client
         self.vehicle = vehicle
         self.terrain = terrain
         self.dt = physics_dt
         self.substeps = substeps
         self.damper = vehicle.damper_rate * damper_scale
-        self.element_u = [0.0, 0.0, 0.0, 0.0]     # slewed element state per corner
         cid = client
         pb.resetSimulation(physicsClientId=cid)
         pb.setGravity(0.0, 0.0, -gravity, physicsClientId=cid)
@@ -113,14 +117,15 @@ class World:
         self.wheel_joints = tuple(names[f"spin_{c}"] for c in CORNERS)
         self.all_joints = self.susp_joints + self.wheel_joints
         self.mu = vehicle.friction * vehicle.friction * friction_scale   # Bullet's product
-        self.tyre_slide = [[0.0, 0.0] for _ in CORNERS]     # brush deflection per wheel (m)
-        self.tyre_contact = [False] * 4
-        self.tyre_deflection = [0.0] * 4
         self.link_masses = [pb.getDynamicsInfo(self.body, j, physicsClientId=cid)[0]
                             for j in self.all_joints]
         self.base_mass = pb.getDynamicsInfo(self.body, -1, physicsClientId=cid)[0]
         self.total_mass = self.base_mass + sum(self.link_masses)
-        self.aero_dvz = 0.0
+        if forces not in FORCE_FORMS:
+            raise ValueError(f"forces: must be one of {sorted(FORCE_FORMS)}, got {forces!r}")
+        self.forces = FORCE_FORMS[forces](vehicle, terrain, physics_dt, self.damper, self.mu,
+                                          self.total_mass)
+        self.forces.bind(pb, cid, self.body, self.all_joints, self.wheel_joints)
         for link in (-1, *self.all_joints):
             pb.changeDynamics(self.body, link, linearDamping=0.0, angularDamping=0.0,
                               maxJointVelocity=1000.0, restitution=0.0, rollingFriction=0.0,
@@ -157,126 +162,18 @@ class World:
                                physicsClientId=self.client)
             pb.resetJointState(self.body, self.wheel_joints[i], 0.0, speed / v.wheel_radius,
                                physicsClientId=self.client)
-        self.tyre_slide = [[0.0, 0.0] for _ in CORNERS]
-        self.aero_dvz = 0.0
+        self.forces.place()
+
+    @property
+    def element_u(self) -> tuple[float, ...]:
+        """Slewed element state per corner (the command follows at the slew limit)."""
+        return tuple(self.forces.element_u)
 
     def step(self, wheel_torque: list[float], u_cmd: list[float]) -> None:
         """One control step: ``substeps`` physics steps, each with the element slewed toward
-        ``u_cmd`` at the slew limit, the element force recomputed and the wheel torques held.
-
-        Element force per corner (N, + extends): F = k (q_free + w(u) − q) − c q̇ + stop(q),
-        with w(u) the element's wheel-side offset (``Vehicle.wheel_offset``) and
-        stop(q) = c_stop · pen² over the last ``stop_zone`` of travel at either end
-        (progressive stops, docs/platform.md, vehicle); the bump stop also damps,
-        − d_stop (pen / zone) q̇ (our choice).
-        Wheel torque per sub-step: the command clipped to the motor envelope at the current
-        spin (``physics.motor``) plus the spin-down drag (``physics.wheel_drag``).
-        """
-        v = self.vehicle
-        ph = v.physics
-        du = v.slew_per_s * self.dt
-        k, c, q_free = v.spring_rate, self.damper, v.free_extension
-        bump_on, droop_on = v.travel_bump + v.stop_zone, v.travel_droop - v.stop_zone
-        c_stop, d_stop = v.stop_coeff, v.stop_damping / v.stop_zone
-        element = self.element_u
-        offsets = [v.wheel_offset(e) for e in element]
-        cid, body = self.client, self.body
-        joints = list(self.all_joints)
-        get_states, control, advance = pb.getJointStates, pb.setJointMotorControlArray, \
-            pb.stepSimulation
-        for _ in range(self.substeps):
-            for i in range(4):
-                e = u_cmd[i] - element[i]
-                if e != 0.0:
-                    element[i] += du if e > du else (-du if e < -du else e)
-                    offsets[i] = v.wheel_offset(element[i])
-            states = get_states(body, joints, physicsClientId=cid)
-            forces = []
-            for i in range(4):
-                q, qd = states[i][0], states[i][1]
-                f = k * (q_free + offsets[i] - q) - c * qd
-                if q < bump_on:
-                    pen = bump_on - q
-                    f += c_stop * pen * pen - d_stop * pen * qd
-                elif q > droop_on:
-                    pen = q - droop_on
-                    f -= c_stop * pen * pen
-                forces.append(f)
-            for i in range(4):
-                spin = states[4 + i][1]
-                tau = wheel_torque[i]
-                if ph.motor.enabled:
-                    tau = motor.limit(ph.motor, tau, spin)
-                if ph.wheel_drag.enabled:
-                    tau += wheel_drag.drag_torque(ph.wheel_drag, spin)
-                forces.append(tau)
-            control(body, joints, pb.TORQUE_CONTROL, forces=forces, physicsClientId=cid)
-            if ph.tyre.enabled:
-                self._apply_tyres()
-            if ph.aero.enabled:
-                self._apply_aero()
-            advance(physicsClientId=cid)
-
-    def _apply_tyres(self) -> None:
-        """Tyre force (sim.physics.tyre) on each wheel at its contact with the profile."""
-        cid, body, v = self.client, self.body, self.vehicle
-        p = v.physics.tyre
-        r_free = v.wheel_radius + v.tyre_reference_deflection
-        links = pb.getLinkStates(body, self.wheel_joints, computeLinkVelocity=1,
-                                 computeForwardKinematics=1, physicsClientId=cid)
-        for i, lk in enumerate(links):
-            c, vel, ang = lk[0], lk[6], lk[7]
-            px, pz, dist = self.terrain.nearest_point(c[0], c[2])
-            deflection = r_free - dist
-            self.tyre_deflection[i] = max(0.0, deflection)
-            if deflection <= 0.0:
-                self.tyre_contact[i] = False
-                self.tyre_slide[i] = [0.0, 0.0]
-                continue
-            ex, ez = c[0] - px, c[2] - pz
-            norm = math.hypot(ex, ez)
-            sign = 1.0 if dist >= 0.0 else -1.0
-            nx, nz = sign * ex / norm, sign * ez / norm
-            f_n = tyre.normal_force(p, deflection, -(vel[0] * nx + vel[2] * nz))
-            self.tyre_contact[i] = f_n > 0.0
-            # rim point at the contact: r = −n (r_free − δ); v_P = v_c + ω × r
-            arm = r_free - deflection
-            rx, rz = -nx * arm, -nz * arm
-            vpx = vel[0] + ang[1] * rz
-            vpy = vel[1] + ang[2] * rx - ang[0] * rz
-            vpz = vel[2] - ang[1] * rx
-            m = pb.getMatrixFromQuaternion(lk[1])
-            ax, ay, az = m[1], m[4], m[7]                  # spin axis (link y) in world
-            lx, ly, lz = ay * nz, az * nx - ax * nz, -ay * nx      # a × n
-            ln = math.sqrt(lx * lx + ly * ly + lz * lz)
-            lx, ly, lz = lx / ln, ly / ln, lz / ln
-            tx, ty, tz = -nz * ly, nz * lx - nx * lz, nx * ly      # n × t_long
-            slip = (vpx * lx + vpy * ly + vpz * lz, vpx * tx + vpy * ty + vpz * tz)
-            f_long, f_lat = tyre.tangential_force(p, self.tyre_slide[i], slip, self.dt,
-                                                  self.mu * f_n)
-            force = (f_n * nx + f_long * lx + f_lat * tx, f_long * ly + f_lat * ty,
-                     f_n * nz + f_long * lz + f_lat * tz)
-            at = (c[0] + rx, c[1], c[2] + rz)
-            pb.applyExternalForce(body, self.wheel_joints[i], force, at, pb.WORLD_FRAME,
-                                  physicsClientId=cid)
-
-    def _apply_aero(self) -> None:
-        """Aerodynamic force (sim.physics.aero) on the chassis at its centre of pressure."""
-        cid, body, p = self.client, self.body, self.vehicle.physics.aero
-        pos, orn = pb.getBasePositionAndOrientation(body, physicsClientId=cid)
-        vel, _ = pb.getBaseVelocity(body, physicsClientId=cid)
-        r = pb.getMatrixFromQuaternion(orn)      # row-major body → world
-        vb = (r[0] * vel[0] + r[3] * vel[1] + r[6] * vel[2],
-              r[1] * vel[0] + r[4] * vel[1] + r[7] * vel[2],
-              r[2] * vel[0] + r[5] * vel[1] + r[8] * vel[2])
-        fb = aero.body_force(p, vb)
-        fw = (r[0] * fb[0] + r[1] * fb[1] + r[2] * fb[2],
-              r[3] * fb[0] + r[4] * fb[1] + r[5] * fb[2],
-              r[6] * fb[0] + r[7] * fb[1] + r[8] * fb[2])
-        x_cp = p.centre_of_pressure_x_m
-        at = (pos[0] + r[0] * x_cp, pos[1] + r[3] * x_cp, pos[2] + r[6] * x_cp)
-        pb.applyExternalForce(body, -1, fw, at, pb.WORLD_FRAME, physicsClientId=cid)
-        self.aero_dvz += fw[2] * self.dt / self.total_mass
+        ``u_cmd`` at the slew limit, the element force recomputed and the wheel torques held
+        (the laws and the PyBullet calls of a sub-step: sim.physics.forces.ForceLaws.step)."""
+        self.forces.step(wheel_torque, u_cmd, self.substeps)
 
     def state(self) -> State:
         """Read the state after the last step: COM pose and velocity, body rates, strokes, wheel
@@ -296,6 +193,7 @@ class World:
         for m, link in zip(self.link_masses, links, strict=True):
             vz_sum += m * link[6][2]
         total = self.total_mass
+        tyre_contact = self.forces.tyre_contact
         touching = set()
         for pt in pb.getContactPoints(bodyA=body, physicsClientId=cid):
             if pt[8] <= 0.0 or pt[9] > 0.0:
@@ -304,12 +202,12 @@ class World:
             pos=pos, vel=vel, roll=roll, pitch=-pitch_y, yaw=yaw,
             roll_rate=wx, pitch_rate=-wy, yaw_rate=wz,
             stroke=tuple(joints[i][0] for i in range(4)),
-            tyre_deflection=tuple(self.tyre_deflection),
+            tyre_deflection=tuple(self.forces.tyre_deflection),
             wheel_speed=tuple(joints[4 + i][1] for i in range(4)),
             wheel_pos=tuple(links[4 + i][0] for i in range(4)),
             vz_massavg=vz_sum / total,
-            aero_dvz=self.aero_dvz,
-            contact=tuple(self.wheel_joints[i] in touching or self.tyre_contact[i]
+            aero_dvz=self.forces.aero_dvz,
+            contact=tuple(self.wheel_joints[i] in touching or tyre_contact[i]
                           for i in range(4)),
             contact_body=-1 in touching,
         )

@@ -74,7 +74,7 @@ def tangential_force(p: Tyre, slide: list[float], slip: tuple[float, float], dt:
     for a in (0, 1):
         slide[a] += slip[a] * dt
         force[a] = -(stiff[a] * slide[a] + c * slip[a])
-    mag = math.hypot(force[0], force[1])
+    mag = math.sqrt(force[0] * force[0] + force[1] * force[1])   # not hypot: as forces.c
     if mag > limit_n:
         scale = limit_n / mag
         for a in (0, 1):

@@ -106,3 +106,16 @@ def test_the_verified_result_set_counts_its_records_by_kind():
                                "tables": 2}
     assert result.summary() == ("result set verified: 5 records (1 session specs, 1 session "
                                 f"records, 1 session traces, 2 tables); root hash {'f' * 64}")
+
+
+def test_a_code_stamp_covers_the_c_source(tmp_path):
+    """A change to the compiled kernel's C source (sim/native/forces.c) is a code change."""
+    _package(tmp_path)
+    (tmp_path / "pkg" / "kernel.c").write_text("int f(void) { return 1; }\n")
+    (tmp_path / "pkg" / "kernel.so").write_bytes(b"\x7fELF")
+    assert "pkg/kernel.c" in source_files(tmp_path, ["pkg"])
+    assert "pkg/kernel.so" not in source_files(tmp_path, ["pkg"])
+    stamp = tmp_path / "stamp.json"
+    refresh_code_stamp(stamp, tmp_path, ["pkg"])
+    (tmp_path / "pkg" / "kernel.c").write_text("int f(void) { return 2; }\n")
+    assert refresh_code_stamp(stamp, tmp_path, ["pkg"])

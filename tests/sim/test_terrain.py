@@ -90,3 +90,65 @@ def test_slow_steep_jump_flies_its_ballistic_flight(angle, run_cached):
     assert len(coasting) > 50
     spin = coasting[[f"wheel_speed_radps_{c}" for c in corners]].abs()
     assert (spin.max() <= spin.iloc[0] + 1.0).all()
+
+
+def _scan_all_segments(t, x: np.ndarray, z: np.ndarray):
+    """The reference search: every segment of ``t.segments``, in profile order, the first
+    minimum winning; the side from the first segment spanning x.  The same floating-point
+    operations as sim/native/forces.c, so the comparison is exact."""
+    seg = np.asarray(t.segments)
+    x0, z0, dx, dz, inv = (seg[:, k][:, None] for k in range(5))
+    ex, ez = x[None, :] - x0, z[None, :] - z0
+    tt = np.maximum(np.minimum((ex * dx + ez * dz) * inv, 1.0), 0.0)
+    px, pz = x0 + tt * dx, z0 + tt * dz
+    ddx, ddz = x[None, :] - px, z[None, :] - pz
+    d2 = ddx * ddx + ddz * ddz
+    best = np.argmin(d2, axis=0)
+    cols = np.arange(x.size)
+    spanning = (dx > 0.0) & (ex >= 0.0) & (ex <= dx)
+    first = np.argmax(spanning, axis=0)
+    side_known = spanning[first, cols]
+    above = np.where(side_known, ez[first, cols] * dx[first, 0] >= dz[first, 0] * ex[first, cols],
+                     True)
+    dist = np.sqrt(d2[best, cols])
+    return px[best, cols], pz[best, cols], np.where(above, dist, -dist)
+
+
+@pytest.mark.parametrize("over", [
+    {},                                                          # tabletop 35°, R_f 10 m
+    {"fillet_radius_m": 3.0, "angle_deg": 40.0},
+    {"profile": "kicker", "angle_deg": 20.0, "lip_radius_m": 22.0, "lip_arc_m": 4.89},
+    {"washboard": {"amplitude_m": 0.04, "wavelength_m": 2.0, "count": 8}},
+], ids=["tabletop", "fillet3", "kicker", "washboard"])
+def test_nearest_point_equals_a_scan_of_every_segment(over):
+    """The constant-time search returns, bit for bit, what a scan of every segment returns
+    on a dense grid (1 cm near the surface, 4 cm elsewhere) within its reach of the
+    surface, plus points a hair from every vertex (where neighbouring segments tie); the
+    sign agrees everywhere in range; beyond the ends (2 m past the ramp) the profile is the
+    plane z = 0."""
+    t = _terrain(**over)
+    x_first, reach = t.points[0][0], 1.0
+    xs, zs = [], []
+    for step, pad in ((0.04, 1.4), (0.01, 0.3)):
+        gx = np.arange(x_first - 2.0 * reach - pad, t.lip_x + 2.0 * reach + pad, step)
+        gz = np.arange(-1.2, t.rise + 1.2, step)
+        X, Z = np.meshgrid(gx, gz)
+        near = np.abs(Z - np.interp(X, *np.asarray(t.points).T, left=0.0, right=0.0)) <= pad
+        if step > 0.02:
+            near = np.ones_like(near)
+        xs.append(X[near]), zs.append(Z[near])
+    rng = np.random.default_rng(7)
+    vx, vz = np.asarray(t.points).T
+    for scale in (1e-9, 1e-6, 1e-3):
+        xs.append(np.repeat(vx, 8) + rng.normal(0.0, scale, 8 * vx.size))
+        zs.append(np.repeat(vz, 8) + rng.normal(0.0, scale, 8 * vz.size))
+    x, z = np.concatenate(xs), np.concatenate(zs)
+    inside = (x >= x_first - 2.0 * reach) & (x <= t.lip_x + 2.0 * reach)
+    rpx, rpz, rd = _scan_all_segments(t, x[inside], z[inside])
+    ours = np.array([t.nearest_point(a, b) for a, b in zip(x[inside], z[inside], strict=True)])
+    within = np.abs(rd) <= reach
+    assert within.sum() > 20_000
+    np.testing.assert_array_equal(ours[within], np.column_stack([rpx, rpz, rd])[within])
+    np.testing.assert_array_equal(np.signbit(ours[:, 2]), np.signbit(rd))
+    outside = [t.nearest_point(a, b) for a, b in zip(x[~inside], z[~inside], strict=True)]
+    assert outside == [(a, 0.0, b) for a, b in zip(x[~inside], z[~inside], strict=True)]
