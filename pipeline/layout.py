@@ -21,6 +21,8 @@ STUDY_BRANCH_FIDELITY = f"{RESULTS}/{{study}}/branch_fidelity.parquet"
 CALIBRATION_TABLE = f"{RESULTS}/{{study}}/{{table}}.parquet"
 SELECTOR_TABLES = ("calmap", "outcome", "baseline")
 """The selector's calibration tables, by ``{table}`` of ``CALIBRATION_TABLE``."""
+GATE_TABLE = "gate"
+"""The DART speed gate's calibration table, by ``{table}`` of ``CALIBRATION_TABLE``."""
 REPLAY = f"{RESULTS}/replays/{{study}}/{{condition}}_s{{session}}_p{{pair}}.png"
 STAGE2_LOCK = f"{RESULTS}/stage2.lock"
 """The stage-2 lock (``pipeline.boundary.stage2``): published with the results it governs."""

@@ -11,21 +11,29 @@ Every table records the content hash of its own records (``content_sha256``:
 naming the file: an edited, truncated or replaced record is not used silently.
 """
 
+from __future__ import annotations
+
 import json
+import math
 import os
 import platform as _platform
 import subprocess
+import sys
 import tempfile
-from collections.abc import Mapping
+import types
+from collections.abc import Mapping, Sequence
 from importlib import metadata
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-import pandas as pd
+import numpy as np
 import pyarrow as pa
 import pyarrow.parquet as pq
 
 from provenance import digest
+
+if TYPE_CHECKING:
+    import pandas as pd
 
 METADATA_KEY = b"dart_s.provenance"
 PACKAGES = ("numpy", "scipy", "pandas", "pyarrow", "pybullet", "snakemake", "jsonschema",
@@ -113,10 +121,88 @@ def written_content_sha256(table: pa.Table) -> str:
     return digest.arrow_sha256(pq.read_table(pa.BufferReader(sink.getvalue())))
 
 
-def write_table(frame: pd.DataFrame, path: Path, provenance: Mapping[str, Any]) -> None:
-    """Write ``frame`` as Parquet with ``provenance`` and its content hash in its schema
-    metadata, atomically."""
-    table = pa.Table.from_pandas(frame, preserve_index=False)
+def _missing(value: Any) -> bool:
+    return value is None or (isinstance(value, float | np.floating) and math.isnan(value))
+
+
+def _column(values: list) -> pa.Array:
+    """One column as ``pa.Table.from_pandas(pd.DataFrame(...))`` types it: strings as
+    large_string, booleans as bool, numbers as int64 when all are integers and none is
+    missing, else as double; anything else as Arrow infers it; a missing value (None or
+    NaN) as null."""
+    present = [v for v in values if not _missing(v)]
+    if present and all(isinstance(v, str) for v in present):
+        return pa.array(values, type=pa.large_string(), from_pandas=True)
+    if present and all(isinstance(v, bool | np.bool_) for v in present):
+        return pa.array(values, type=pa.bool_(), from_pandas=True)
+    if all(isinstance(v, int | float | np.integer | np.floating)
+           and not isinstance(v, bool | np.bool_) for v in present):
+        whole = (values and len(present) == len(values)
+                 and all(isinstance(v, int | np.integer) for v in present))
+        return pa.array(values, type=pa.int64() if whole else pa.float64(), from_pandas=True)
+    return pa.array(values, from_pandas=True)
+
+
+class _PandasDeferred(types.ModuleType):
+    """Stands in for pandas while pyarrow's Cython layer first looks for it: any use of it
+    is an ImportError."""
+
+    def __getattr__(self, name: str):
+        raise ImportError("pandas is deferred in this process")
+
+
+def _pyarrow_without_pandas() -> None:
+    """Keep pyarrow from importing pandas (0.6 s) in a process that has not imported it.
+
+    pyarrow 26 imports pandas on its first conversion of a Python object twice over: its
+    Cython layer (to ask whether the input is a pandas object) and its C++ layer (pandas'
+    NA and NaT types, to recognise them as nulls). Both remember a failed import: so one
+    conversion while pandas is a stand-in that raises ImportError, and one while
+    ``import pandas`` fails outright (``sys.modules["pandas"] = None``), leave pyarrow
+    taking inputs as not pandas. Our inputs are lists of Python and numpy scalars. Calls
+    that need pandas (``from_pandas``, ``to_pandas``) still import it when made; only
+    pandas' own NA scalar in a list is then not recognised.
+
+    A no-op once pandas is imported, as in a session with selector runs (its tables are
+    DataFrames). tests/sim/test_cli.py checks a session process without pandas, tables
+    equal to the pandas-built ones, and pandas working afterwards.
+    """
+    if "pandas" in sys.modules:
+        return
+    try:
+        for stand_in in (_PandasDeferred("pandas"), None):
+            sys.modules["pandas"] = stand_in
+            try:
+                pa.array([0.0])
+            except ImportError:
+                pass
+    finally:
+        del sys.modules["pandas"]
+
+
+def table_from_columns(columns: Mapping[str, list]) -> pa.Table:
+    """The Arrow table of equal-length column lists, typed as pandas would type a DataFrame
+    of them (``_column``), without importing pandas (0.6 s of a session process's start)."""
+    _pyarrow_without_pandas()
+    return pa.table({name: _column(list(values)) for name, values in columns.items()})
+
+
+def table_from_records(records: Sequence[Mapping[str, Any]]) -> pa.Table:
+    """The Arrow table of ``records`` as ``pd.DataFrame(records)`` would make it: columns in
+    order of first appearance, a key a record lacks as missing (null)."""
+    names: dict[str, None] = {}
+    for record in records:
+        names.update(dict.fromkeys(record))
+    return table_from_columns({k: [r.get(k, math.nan) for r in records] for k in names})
+
+
+def write_table(frame: pd.DataFrame | pa.Table, path: Path, provenance: Mapping[str, Any]
+                ) -> None:
+    """Write ``frame`` (a DataFrame, or an Arrow table built by ``table_from_columns`` /
+    ``table_from_records``) as Parquet with ``provenance`` and its content hash in its
+    schema metadata, atomically."""
+    table = frame if isinstance(frame, pa.Table) else pa.Table.from_pandas(frame,
+                                                                        preserve_index=False)
     record = {**provenance, CONTENT_KEY: written_content_sha256(table)}
     meta = dict(table.schema.metadata or {})
     meta[METADATA_KEY] = json.dumps(record, sort_keys=True).encode("utf-8")

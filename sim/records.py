@@ -13,13 +13,16 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 from importlib.metadata import version
+from typing import TYPE_CHECKING
 
 import numpy as np
-import pandas as pd
 
 from sim.control.latch import GROUND_ACTIONS
 from sim.run import Run
 from sim.spec import RunSpec
+
+if TYPE_CHECKING:
+    import pandas as pd
 
 SELECTOR_PREFIX = GROUND_ACTIONS["selector"].record_prefix
 
@@ -52,6 +55,8 @@ def decision_table(runs: pd.DataFrame) -> pd.DataFrame:
     """decisions.parquet: one row per selector request in a run table (empty if none)."""
     rows = [r for r in (decision_row(rec) for rec in runs.to_dict(orient="records"))
             if r is not None]
+    import pandas as pd  # deferred: 0.6 s of a session's start (the pipeline calls this)
+
     return pd.DataFrame(rows)
 
 

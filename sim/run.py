@@ -28,11 +28,11 @@ Phases: P0 ground approach, P1 airborne, P2 landing window, STOP refusal standst
 
 from __future__ import annotations
 
+import functools
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
-
-import pandas as pd
+from typing import TYPE_CHECKING
 
 from sim.control.approach import SpeedController, distribute, latch_distance
 from sim.control.dart import dart_torque, remaining_flight_time, spin_guard
@@ -50,15 +50,24 @@ from sim.telemetry import Trace, new_events
 from sim.vehicle import CORNERS, GRAVITY_MPS2
 from sim.world import State, World
 
+if TYPE_CHECKING:
+    import pandas as pd
+
 
 @dataclass
 class Run:
-    """Result of one run (docs/interfaces.md, run output)."""
+    """Result of one run (docs/interfaces.md, run output): ``telemetry`` holds the trace
+    rows as column lists, ``trace`` is them as a DataFrame (built on first use, so a
+    session process that writes Arrow never imports pandas)."""
 
     run_id: str
     spec: dict
-    trace: pd.DataFrame
+    telemetry: Trace
     events: dict
+
+    @functools.cached_property
+    def trace(self) -> pd.DataFrame:
+        return self.telemetry.frame()
 
 
 StepHook = Callable[[float, State, World], None]
@@ -306,4 +315,4 @@ def execute(client: int, spec: RunSpec, raw: dict, on_step: StepHook | None = No
     trace = loop.trace if loop is not None else Trace()
     events["n_steps"] = len(trace)
     events["max_abs_wheel_speed_radps"] = loop.max_spin if loop is not None else math.nan
-    return Run(run_id=spec.run_id, spec=raw, trace=trace.frame(), events=events)
+    return Run(run_id=spec.run_id, spec=raw, telemetry=trace, events=events)

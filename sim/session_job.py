@@ -4,18 +4,18 @@ connection, write the run records and traces (docs/interfaces.md, session spec).
 Shared by ``python -m sim`` and the pipeline's session job (``pipeline.sessions.job``),
 which builds the spec in the same process first. Every run spec is validated before the
 first run; a run that blows up is recorded with ``complete=false`` and the session carries
-on.
+on. The tables are built as Arrow tables directly (``provenance.table_from_columns``), typed
+as the DataFrames of the same rows would be, so the process does not import pandas.
 """
 
 from __future__ import annotations
 
 from pathlib import Path
 
-import pandas as pd
-
-from provenance import read_spec, write_table
+from provenance import read_spec, table_from_columns, table_from_records, write_table
 from sim.records import run_record, session_provenance
 from sim.session import Session
+from sim.telemetry import COLUMNS
 
 
 class SessionInputError(ValueError):
@@ -40,14 +40,16 @@ def run_spec_file(spec_path: Path | str, runs_path: Path | str, trace_path: Path
         ids = [s.run_id for s in specs]
         if len(set(ids)) != len(ids):
             raise SessionInputError("runs: run_id values must be unique within a session")
-        records, traces = [], []
+        records = []
+        trace: dict[str, list] = {"run_id": [], **{c: [] for c in COLUMNS}}
         for raw, spec in zip(runs, specs, strict=True):
             run = session.run(raw)
             records.append(run_record(run, spec))
-            traces.append(run.trace.assign(run_id=run.run_id))
+            rows = len(run.telemetry)
+            trace["run_id"] += [run.run_id] * rows
+            for name, values in run.telemetry.cols.items():
+                trace[name] += values
     prov = session_provenance(session_spec, str(spec_path), spec_sha256)
-    trace = pd.concat(traces, ignore_index=True)
-    trace = trace[["run_id", *[c for c in trace.columns if c != "run_id"]]]
-    write_table(trace, Path(trace_path), prov)
-    write_table(pd.DataFrame(records), Path(runs_path), prov)
+    write_table(table_from_columns(trace), Path(trace_path), prov)
+    write_table(table_from_records(records), Path(runs_path), prov)
     return len(records)

@@ -12,8 +12,7 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass
-
-import pandas as pd
+from typing import TYPE_CHECKING
 
 from sim.control import baseline as baseline_table
 from sim.control import calmap as calmap_table
@@ -25,6 +24,9 @@ from sim.control.outcome import OutcomeParams, OutcomeRule, OutcomeTable
 from sim.control.selector import VARIANTS, SelectorParams
 from sim.terrain import PROFILES, Terrain, build_terrain, face_rise_m, load_mesh_defaults
 from sim.vehicle import GRAVITY_MPS2, Vehicle, load_vehicle
+
+if TYPE_CHECKING:
+    import pandas as pd
 
 AIRBORNE = ("none", "dart", "dart_unguarded")
 NUISANCE_DEFAULTS = {"friction_scale": 1.0, "damper_scale": 1.0, "mass_offset_kg": 0.0,
@@ -189,6 +191,8 @@ def _table(value, where: str, columns: tuple[str, ...]) -> pd.DataFrame:
             if kind == "num":
                 _num(x, f"{at}.{col}")
         rows.append(dict(row))
+    import pandas as pd  # deferred: 0.6 s of a session's start; only the selector needs it
+
     return pd.DataFrame(rows, columns=list(columns))
 
 

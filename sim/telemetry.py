@@ -10,11 +10,13 @@ vertical aerodynamic impulse per unit of total mass since the start (sim.physics
 from __future__ import annotations
 
 import math
-
-import pandas as pd
+from typing import TYPE_CHECKING
 
 from sim.vehicle import CORNERS
 from sim.world import State
+
+if TYPE_CHECKING:
+    import pandas as pd
 
 COLUMNS = ("t_s", "phase", "x_m", "y_m", "z_m", "vx_mps", "vy_mps", "vz_mps", "vz_massavg_mps",
            "aero_dvz_mps", "pitch_rad", "pitch_rate_radps", "roll_rad", "roll_rate_radps",
@@ -47,7 +49,8 @@ def new_events() -> dict:
 
 
 class Trace:
-    """Accumulates rows as column lists; ``frame`` builds the DataFrame once."""
+    """Accumulates rows as column lists (``cols``, in ``COLUMNS`` order once a row is in);
+    ``frame`` builds the DataFrame."""
 
     def __init__(self):
         self.cols: dict[str, list] = {}
@@ -80,6 +83,8 @@ class Trace:
         self.cols["phase"][index] = phase
 
     def frame(self) -> pd.DataFrame:
+        import pandas as pd  # deferred: 0.6 s of a session process's start, which writes Arrow
+
         if not self.cols:
             return pd.DataFrame(columns=list(COLUMNS))
         return pd.DataFrame(self.cols, columns=list(COLUMNS))

@@ -28,11 +28,12 @@ from pathlib import Path
 import pandas as pd
 
 import provenance
+from pipeline import layout
 from pipeline.calibration import selector_tables
 from pipeline.protocol.errors import ProtocolError
 from pipeline.tables.runs import inherited_provenance, input_hashes, read_input
 
-TABLE = "gate"
+TABLE = layout.GATE_TABLE
 """Name of the table (``results/<calibration study>/gate.parquet``)."""
 DART_ACTION = "neutral"
 """The calibration action of the DART arm."""

@@ -14,8 +14,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from pipeline import calibration, layout, tables
-from pipeline.calibration import gatetable
+from pipeline import layout
 from pipeline.protocol.errors import ProtocolError
 from pipeline.protocol.model import Condition
 from pipeline.protocol.points import design_point
@@ -32,7 +31,8 @@ def embedded_tables(protocol, study_id: str) -> tuple[str, ...]:
     controllers = [protocol.controllers[a.controller] for a in protocol.studies[study_id].arms]
     selector = any(c.action == "selector" for c in controllers)
     gated = any(c.speed_gate for c in controllers)
-    return (*(calibration.TABLES if selector else ()), *((gatetable.TABLE,) if gated else ()))
+    return (*(layout.SELECTOR_TABLES if selector else ()),
+            *((layout.GATE_TABLE,) if gated else ()))
 
 
 @dataclass(frozen=True)
@@ -54,9 +54,13 @@ def load(protocol, study_id: str) -> EmbeddedTables:
 
 
 def load_tables(protocol, calibration_id: str,
-                names: tuple[str, ...] = calibration.TABLES) -> EmbeddedTables:
+                names: tuple[str, ...] = layout.SELECTOR_TABLES) -> EmbeddedTables:
     """The tables ``names`` of calibration study ``calibration_id``, each verified against
     its content hash and refused if made under another protocol (``tables.read_input``)."""
+    # deferred: these import pandas (0.6 s), which a session job of an uncalibrated study
+    # (most of them) never needs
+    from pipeline import calibration, tables
+
     rows, hashes, read = {}, {}, []
     for table in names:
         path = Path(table_path(calibration_id, table))
@@ -91,7 +95,7 @@ def completed(selector: dict, cls: str, rows_by_table: dict[str, list[dict]],
     table of calibration study ``calibration_id``; ``context`` names the condition in the
     error raised when a table has no row of the class."""
     embedded = {name: [row for row in rows_by_table[name] if row["profile_class"] == cls]
-                for name in calibration.TABLES}
+                for name in layout.SELECTOR_TABLES}
     empty = [name for name, rows in embedded.items() if not rows]
     if empty:
         raise ProtocolError(table_path(calibration_id, empty[0]), "profile_class",
@@ -106,12 +110,14 @@ def gate_params(protocol, study_id: str, condition: Condition,
     """``controller.params.gate_table`` of a speed-gated arm at ``condition``: the gate.parquet
     rows of the condition's profile class at exactly its designed ramp angle
     (``gatetable.gate_rows``); refused if the table has none there."""
+    from pipeline.calibration import gatetable  # deferred: imports pandas, as above
+
     calibration_id = protocol.studies[study_id].calibrated_by
     cls = profile_class(protocol, study_id, condition)
     angle = design_point(protocol, condition)[0]
     rows = gatetable.gate_rows(gate_rows, cls, angle)
     if not rows:
-        raise ProtocolError(table_path(calibration_id, gatetable.TABLE), "angle_deg",
+        raise ProtocolError(table_path(calibration_id, layout.GATE_TABLE), "angle_deg",
                             "no gate-table rows at the condition's class and ramp angle",
                             f"'{cls}' at {angle:g} deg (condition '{condition.id}' of "
                             f"study '{study_id}'): the calibration runs produced no usable "

@@ -2,7 +2,7 @@
 
 from typing import Any
 
-from pipeline.calibration import gatetable
+from pipeline import layout
 from pipeline.protocol import platform
 from pipeline.protocol.errors import ProtocolError
 from pipeline.protocol.model import Arm, Condition
@@ -32,7 +32,7 @@ def controller_of(protocol, study_id: str, arm: Arm, condition: Condition,
                                                        params["selector"], calibration)
     if named.speed_gate:
         params["gate_table"] = embedding.gate_params(protocol, study_id, condition,
-                                                     calibration[gatetable.TABLE])
+                                                     calibration[layout.GATE_TABLE])
     return {"action": named.action, "airborne": named.airborne,
             "speed_gate": named.speed_gate, "params": params}
 

@@ -23,12 +23,15 @@ import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from functools import cached_property
+from typing import TYPE_CHECKING
 
 import numpy as np
-import pandas as pd
 
 from sim.control.calmap import NEUTRAL, POINT_KEYS
 from sim.control.selector import WHEELS, TakeoffState
+
+if TYPE_CHECKING:
+    import pandas as pd
 
 VALUE_SOURCES = {
     "theta0_rad": "takeoff_pitch_rad",
@@ -122,6 +125,8 @@ class BaselineTable:
     def from_records(cls, records: Sequence[Mapping],
                      params: BaselineParams | None = None) -> BaselineTable:
         """From the embedded list of row mappings (inverse of :meth:`to_records`)."""
+        import pandas as pd  # deferred: 0.6 s of a session's start; only the selector needs it
+
         frame = pd.DataFrame(list(records), columns=list(TABLE_COLUMNS))
         return cls(frame, params or BaselineParams())
 

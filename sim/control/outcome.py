@@ -13,11 +13,14 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 from functools import cached_property
+from typing import TYPE_CHECKING
 
 import numpy as np
-import pandas as pd
 
 from sim.control.calmap import SupportScales, paired_with_neutral
+
+if TYPE_CHECKING:
+    import pandas as pd
 
 ENDPOINT = "post_touchdown_ok"
 """Run-table endpoint the evidence counts (docs/interfaces.md, run table)."""

@@ -97,3 +97,75 @@ def test_a_spec_that_does_not_read_back_is_refused_by_name(tmp_path, edit, says)
     assert f"{tmp_path / 'session.json'}: {says}" in proc.stderr
     assert "rule session" in proc.stderr
     assert not runs_path.exists() and not trace_path.exists()
+
+
+def test_a_session_process_imports_neither_pandas_nor_scipy(tmp_path):
+    """A session without selector runs writes its Arrow tables without pandas (0.6 s of
+    the process's start) and never reaches the selector's LP (scipy)."""
+    spec = jump_spec(timeout_s=0.3)
+    spec["run_id"] = "unit/s01/p1/neutral"
+    path = tmp_path / "session.json"
+    write_spec(path, _session([spec]))
+    code = ("import sys; from sim.session_job import run_spec_file; "
+            f"run_spec_file({str(path)!r}, {str(tmp_path / 'r.parquet')!r}, "
+            f"{str(tmp_path / 't.parquet')!r}); "
+            "print(sorted(m for m in ('pandas', 'scipy') if m in sys.modules))")
+    done = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True,
+                          text=True, check=True)
+    assert done.stdout.strip() == "[]"
+    assert pd.read_parquet(tmp_path / "r.parquet").run_id.tolist() == [spec["run_id"]]
+
+
+def test_session_tables_are_typed_as_their_dataframes_would_be(tmp_path):
+    """The Arrow tables a session writes without pandas equal, column type and value, the
+    tables ``pa.Table.from_pandas`` makes of the DataFrames of the same rows (NaN as null),
+    for runs that end normally, time out, stand on flat ground and never start."""
+    import pyarrow as pa
+
+    from provenance import table_from_columns, table_from_records
+    from sim.records import run_record
+    from sim.session import Session
+    from sim.telemetry import COLUMNS
+    from tests.sim.conftest import flat_spec
+
+    specs = [jump_spec(airborne="dart", timeout_s=2.0), jump_spec(speed=9.0, timeout_s=0.4),
+             flat_spec(), flat_spec(run_id="never", entry_speed_mps=0.0, timeout_s=0.0001)]
+    records, frames, columns = [], [], {"run_id": [], **{c: [] for c in COLUMNS}}
+    with Session() as session:
+        for i, raw in enumerate(specs):
+            raw = {**raw, "run_id": f"r{i}"}
+            run = session.run(raw)
+            records.append(run_record(run, session.validate(raw)))
+            frames.append(run.trace.assign(run_id=run.run_id))
+            columns["run_id"] += [run.run_id] * len(run.telemetry)
+            for name, values in run.telemetry.cols.items():
+                columns[name] += values
+    records[1]["only_here_int"] = 3            # a key one record lacks, of each kind
+    records[2]["only_here_str"] = "x"
+    records[3]["only_here_bool"] = True
+    trace = pd.concat(frames, ignore_index=True)
+    trace = trace[["run_id", *[c for c in trace.columns if c != "run_id"]]]
+
+    def pandas_table(frame):
+        return pa.Table.from_pandas(frame, preserve_index=False).replace_schema_metadata(None)
+
+    ours = table_from_records(records)
+    assert ours.schema == pandas_table(pd.DataFrame(records)).schema
+    assert ours.equals(pandas_table(pd.DataFrame(records)))
+    ours = table_from_columns(columns)
+    assert ours.schema == pandas_table(trace).schema
+    assert ours.equals(pandas_table(trace))
+
+
+def test_pandas_still_works_after_a_table_built_without_it():
+    """Once ``table_from_columns`` kept pyarrow from importing pandas, a later import of
+    pandas and pyarrow's pandas conversions work as usual in the same process."""
+    code = ("import sys; from provenance import table_from_columns; "
+            "t = table_from_columns({'a': [1.0, float('nan')], 'b': ['x', 'y']}); "
+            "assert 'pandas' not in sys.modules; import pandas as pd, pyarrow as pa; "
+            "f = t.to_pandas(); assert f.a.isna().tolist() == [False, True]; "
+            "assert pa.Table.from_pandas(f, preserve_index=False).equals(t); "
+            "assert pa.array(pd.Series([1, 2])).to_pylist() == [1, 2]; print('ok')")
+    done = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True,
+                          text=True)
+    assert done.stdout.strip() == "ok", done.stderr
