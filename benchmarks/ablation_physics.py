@@ -27,7 +27,7 @@ import sim
 OPTIONS = ("aero", "wheel_drag", "motor", "tyre")
 CONDITIONS = ((35.0, 13.0), (40.0, 13.0))
 TERRAIN = {"profile": "tabletop", "rise_m": 3.0, "fillet_radius_m": 10.0,
-           "lip_radius_m": None, "lip_arc_m": None, "runup_m": 50.0, "gap_m": 15.0,
+           "lip_radius_m": None, "lip_arc_m": None, "gap_m": 15.0,
            "washboard": None}
 
 

@@ -35,7 +35,7 @@ from sim.run import start_world  # noqa: E402
 RUN_SPEC = {"run_id": "bench", "entry_speed_mps": 13.0, "timeout_s": 12.0,
             "terrain": {"profile": "tabletop", "angle_deg": 35.0, "rise_m": 3.0,
                         "fillet_radius_m": 10.0, "lip_radius_m": None, "lip_arc_m": None,
-                        "runup_m": 50.0, "gap_m": 15.0, "washboard": None},
+                        "gap_m": 15.0, "washboard": None},
             "controller": {"action": "neutral", "airborne": "none"}}
 
 

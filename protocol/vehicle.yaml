@@ -87,6 +87,8 @@ approach:                     # P0 speed controller and decision latch (paper Se
   a_brake_stop_mps2: 6.0
   a_brake_shape_mps2: 4.0
   d_margin_m: 2.0
+  settle_s: 1.5               # start: this long at the target speed before the latch point
+                              #   (ours; the placement transient has decayed: benchmarks/approach_settling.py)
   stop_speed_mps: 0.05        # a refusal counts as stopped below this forward speed
   stop_hold_s: 1.0            # STOP phase logged after standstill
 

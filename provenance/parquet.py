@@ -26,7 +26,6 @@ from importlib import metadata
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-import numpy as np
 import pyarrow as pa
 import pyarrow.parquet as pq
 
@@ -121,26 +120,18 @@ def written_content_sha256(table: pa.Table) -> str:
     return digest.arrow_sha256(pq.read_table(pa.BufferReader(sink.getvalue())))
 
 
-def _missing(value: Any) -> bool:
-    return value is None or (isinstance(value, float | np.floating) and math.isnan(value))
-
-
 def _column(values: list) -> pa.Array:
     """One column as ``pa.Table.from_pandas(pd.DataFrame(...))`` types it: strings as
     large_string, booleans as bool, numbers as int64 when all are integers and none is
-    missing, else as double; anything else as Arrow infers it; a missing value (None or
-    NaN) as null."""
-    present = [v for v in values if not _missing(v)]
-    if present and all(isinstance(v, str) for v in present):
-        return pa.array(values, type=pa.large_string(), from_pandas=True)
-    if present and all(isinstance(v, bool | np.bool_) for v in present):
-        return pa.array(values, type=pa.bool_(), from_pandas=True)
-    if all(isinstance(v, int | float | np.integer | np.floating)
-           and not isinstance(v, bool | np.bool_) for v in present):
-        whole = (values and len(present) == len(values)
-                 and all(isinstance(v, int | np.integer) for v in present))
-        return pa.array(values, type=pa.int64() if whole else pa.float64(), from_pandas=True)
-    return pa.array(values, from_pandas=True)
+    missing, else as double (also when every value is missing); anything else as Arrow
+    infers it; a missing value (None or NaN) as null.  Arrow infers the type first (in C),
+    then the three cases where pandas types differently are cast."""
+    array = pa.array(values, from_pandas=True)
+    if pa.types.is_string(array.type):
+        return array.cast(pa.large_string())
+    if pa.types.is_null(array.type) or (pa.types.is_int64(array.type) and array.null_count):
+        return array.cast(pa.float64())
+    return array
 
 
 class _PandasDeferred(types.ModuleType):

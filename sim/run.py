@@ -3,9 +3,10 @@ docs/platform.md, run phases).
 
 Phases: P0 ground approach, P1 airborne, P2 landing window, STOP refusal standstill.
 
-- The car starts ``runup_m`` before the fillet (plus the pair-level start offset), at
-  static ride height and already rolling at the commanded target speed; the proportional
-  speed law then holds that target (9–19.5 m/s, paper Sec. IV).
+- The car starts ``approach.settle_s`` at its target speed before its latch point
+  (``sim.spec.start_x``; plus the pair-level start offset), at static ride height and
+  already rolling at the commanded target speed; the proportional speed law then holds
+  that target (9–19.5 m/s, paper Sec. IV).
 - Decision latch: once the COM is within d_latch = max(v t_act, v²/(2 a_brake,stop) +
   d_margin) of the lip (on flat: at t = 0) the speed gate (if on) decides and
   ``sim.control.latch.choose_ground_action`` picks the ground action, once.
@@ -84,12 +85,6 @@ def _tunnelling(s: State, spec: RunSpec) -> bool:
     return s.pos[2] < terrain.surface_height(s.pos[0])
 
 
-def target_speed(spec: RunSpec) -> float:
-    """The approach's target speed (m/s): the entry speed with the nuisance offsets."""
-    nz = spec.nuisance
-    return max(0.0, spec.entry_speed_mps + nz["entry_speed_offset_mps"] + nz["speed_bias_mps"])
-
-
 def start_world(client: int, spec: RunSpec, forces: str = "compiled") -> World:
     """The run's world in connection ``client``, the car placed at its start, rolling at
     the target speed (what a run starts from; benchmarks/bench_sim.py replays from it)."""
@@ -97,7 +92,7 @@ def start_world(client: int, spec: RunSpec, forces: str = "compiled") -> World:
     world = World(client, spec.vehicle, spec.terrain, spec.physics_dt_s, spec.substeps,
                   friction_scale=nz["friction_scale"], damper_scale=nz["damper_scale"],
                   forces=forces)
-    world.place(spec.terrain.start_x + nz["start_offset_m"], target_speed(spec))
+    world.place(spec.start_x_m + nz["start_offset_m"], spec.target_speed_mps)
     return world
 
 
@@ -111,7 +106,7 @@ class _Loop:
         veh, ter = spec.vehicle, spec.terrain
         self.veh, self.ter = veh, ter
         self.world = start_world(client, spec, forces)
-        self.speed = SpeedController(veh, target_speed(spec))
+        self.speed = SpeedController(veh, spec.target_speed_mps)
         #: latch lead time (s): the arm's controller.params.t_act_s, else the vehicle's
         self.t_act_s = (spec.params["t_act_s"] if spec.params["t_act_s"] is not None
                         else veh.approach["t_act_s"])

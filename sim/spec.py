@@ -17,6 +17,7 @@ from typing import TYPE_CHECKING
 from sim.control import baseline as baseline_table
 from sim.control import calmap as calmap_table
 from sim.control import outcome as outcome_table
+from sim.control.approach import latch_distance
 from sim.control.baseline import BaselineParams, BaselineTable
 from sim.control.calmap import CalMap, CalMapParams, SupportScales
 from sim.control.latch import GROUND_ACTIONS, SELECTOR_ACTIONS, SelectorConfig
@@ -35,7 +36,7 @@ NUISANCE_DEFAULTS = {"friction_scale": 1.0, "damper_scale": 1.0, "mass_offset_kg
 TOP_KEYS = {"run_id", "meta", "terrain", "entry_speed_mps", "controller", "vehicle",
             "nuisance", "timeout_s", "physics_dt_s"}
 TERRAIN_KEYS = {"profile", "angle_deg", "rise_m", "fillet_radius_m", "lip_radius_m",
-                "lip_arc_m", "runup_m", "gap_m", "washboard", "facet_deg", "width_m"}
+                "lip_arc_m", "gap_m", "washboard", "facet_deg", "width_m"}
 CONTROL_DT_S = 0.01
 SELECTOR_REQUIRED = ("variant", "profile_class", "delta_angle_deg", "delta_speed_mps",
                      "n_min_mps2", "calmap", "outcome", "baseline")
@@ -79,6 +80,10 @@ class RunSpec:
     timeout_s: float
     physics_dt_s: float
     substeps: int
+    target_speed_mps: float = 0.0
+    """The approach's target: the entry speed with the nuisance speed offsets (m/s)."""
+    start_x_m: float = 0.0
+    """Where the car starts (before the pair's ``start_offset_m``; ``start_x``)."""
 
 
 def _num(value, where: str, *, lo=None, hi=None, lo_open=False) -> float:
@@ -126,7 +131,6 @@ def _terrain(t: Mapping) -> Terrain:
     _num(t.get("angle_deg"), "terrain.angle_deg", lo=0.0, hi=60.0, lo_open=True)
     _num(t.get("rise_m"), "terrain.rise_m", lo=0.0, lo_open=True)
     _num(t.get("fillet_radius_m"), "terrain.fillet_radius_m", lo=0.0, lo_open=True)
-    _num(t.get("runup_m"), "terrain.runup_m", lo=0.0, lo_open=True)
     _num(t.get("gap_m"), "terrain.gap_m", lo=0.0)
     if profile == "kicker":
         _num(t.get("lip_radius_m"), "terrain.lip_radius_m", lo=0.0, lo_open=True)
@@ -145,13 +149,10 @@ def _terrain(t: Mapping) -> Terrain:
         wb = _mapping(wb, "terrain.washboard")
         _unknown(wb, {"amplitude_m", "wavelength_m", "count"}, "terrain.washboard")
         _num(wb.get("amplitude_m"), "terrain.washboard.amplitude_m", lo=0.0, lo_open=True)
-        lam = _num(wb.get("wavelength_m"), "terrain.washboard.wavelength_m", lo=0.0,
-                   lo_open=True)
+        _num(wb.get("wavelength_m"), "terrain.washboard.wavelength_m", lo=0.0, lo_open=True)
         count = wb.get("count")
         if isinstance(count, bool) or not isinstance(count, int) or count < 1:
             raise ValueError(f"terrain.washboard.count: must be an integer >= 1, got {count!r}")
-        if count * lam >= t["runup_m"] - 5.0:
-            raise ValueError("terrain.washboard: bumps must end >= 5 m after the start")
     return build_terrain(t, mesh)
 
 
@@ -392,7 +393,31 @@ def parse_run_spec(spec: Mapping, session_nuisance: Mapping | None = None) -> Ru
     if substeps < 1 or abs(substeps * dt - CONTROL_DT_S) > 1e-12 or substeps > 100:
         raise ValueError(f"physics_dt_s: must divide the 10 ms control step into 1-100 "
                          f"sub-steps, got {dt!r}")
+    target = max(0.0, speed + nuisance["entry_speed_offset_mps"] + nuisance["speed_bias_mps"])
+    t_act = params["t_act_s"] if params["t_act_s"] is not None else vehicle.approach["t_act_s"]
     return RunSpec(run_id=run_id, meta=meta, terrain=terrain, entry_speed_mps=speed,
                    action=action, airborne=airborne, speed_gate=speed_gate, params=params,
                    vehicle=vehicle, nuisance=nuisance, timeout_s=timeout, physics_dt_s=dt,
-                   substeps=substeps)
+                   substeps=substeps, target_speed_mps=target,
+                   start_x_m=start_x(terrain, vehicle, target, t_act))
+
+
+def start_x(terrain: Terrain, vehicle: Vehicle, target_mps: float, t_act_s: float) -> float:
+    """Where a run starts (m; docs/platform.md, run phases): ``approach.settle_s`` at the
+    target speed before its latch point, the latch distance d_latch(target speed, t_act)
+    before the lip (``sim.control.approach.latch_distance``), and at least 5 m before a
+    washboard's first bump; 0 on flat ground.  The placement transient has decayed by the
+    latch (benchmarks/approach_settling.py)."""
+    if terrain.lip_x is None:
+        return 0.0
+    ap = vehicle.approach
+    d_latch = latch_distance(target_mps, t_act_s, ap["a_brake_stop_mps2"], ap["d_margin_m"])
+    x = terrain.lip_x - d_latch - target_mps * ap["settle_s"]
+    if terrain.washboard is not None:
+        _, lam, count = terrain.washboard
+        x = min(x, -count * lam - WASHBOARD_SETTLE_M)
+    return x
+
+
+WASHBOARD_SETTLE_M = 5.0
+"""Flat ground between the start and a washboard's first bump, at least (m)."""

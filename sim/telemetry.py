@@ -49,35 +49,29 @@ def new_events() -> dict:
 
 
 class Trace:
-    """Accumulates rows as column lists (``cols``, in ``COLUMNS`` order once a row is in);
+    """Accumulates rows as column lists (``cols``: name -> list, in ``COLUMNS`` order);
     ``frame`` builds the DataFrame."""
 
     def __init__(self):
         self.cols: dict[str, list] = {}
+        self._lists: tuple[list, ...] = ()
 
     def __len__(self) -> int:
         return len(self.cols.get("t_s", ()))
 
     def append(self, t: float, phase: str, s: State, torque, u_cmd, element_u) -> None:
-        row = {
-            "t_s": t, "phase": phase,
-            "x_m": s.pos[0], "y_m": s.pos[1], "z_m": s.pos[2],
-            "vx_mps": s.vel[0], "vy_mps": s.vel[1], "vz_mps": s.vel[2],
-            "vz_massavg_mps": s.vz_massavg, "aero_dvz_mps": s.aero_dvz,
-            "pitch_rad": s.pitch, "pitch_rate_radps": s.pitch_rate,
-            "roll_rad": s.roll, "roll_rate_radps": s.roll_rate,
-            "yaw_rad": s.yaw, "yaw_rate_radps": s.yaw_rate,
-            "contact_body": s.contact_body,
-        }
-        for i, c in enumerate(CORNERS):
-            row[f"wheel_speed_radps_{c}"] = s.wheel_speed[i]
-            row[f"wheel_torque_nm_{c}"] = torque[i]
-            row[f"stroke_m_{c}"] = s.stroke[i]
-            row[f"stroke_cmd_{c}"] = u_cmd[i]
-            row[f"element_u_{c}"] = element_u[i]
-            row[f"contact_{c}"] = s.contact[i]
-        for key, value in row.items():
-            self.cols.setdefault(key, []).append(value)
+        if not self.cols:
+            self.cols = {name: [] for name in COLUMNS}
+            self._lists = tuple(self.cols.values())
+        corners = []
+        for i in range(len(CORNERS)):          # COLUMNS: corner by corner
+            corners += (s.wheel_speed[i], torque[i], s.stroke[i], u_cmd[i], element_u[i],
+                        s.contact[i])
+        row = (t, phase, s.pos[0], s.pos[1], s.pos[2], s.vel[0], s.vel[1], s.vel[2],
+               s.vz_massavg, s.aero_dvz, s.pitch, s.pitch_rate, s.roll, s.roll_rate, s.yaw,
+               s.yaw_rate, s.contact_body, *corners)
+        for column, value in zip(self._lists, row, strict=True):
+            column.append(value)
 
     def set_phase(self, index: int, phase: str) -> None:
         self.cols["phase"][index] = phase

@@ -48,7 +48,7 @@ def load_mesh_defaults() -> dict:
 
 @dataclass(frozen=True)
 class Terrain:
-    """A resolved profile.  x = 0 is the fillet start; the car starts at ``start_x``."""
+    """A resolved profile.  x = 0 is the fillet start (a run's start: ``sim.spec.start_x``)."""
 
     profile: str
     angle: float                     # face angle α (rad); 0 on flat
@@ -56,7 +56,6 @@ class Terrain:
     fillet_radius: float
     lip_radius: float | None
     lip_arc: float | None
-    runup: float
     gap: float
     washboard: tuple[float, float, int] | None   # amplitude (m), wavelength (m), count
     points: tuple[tuple[float, float], ...]      # surface polyline up to the lip top
@@ -69,10 +68,6 @@ class Terrain:
     lip_facets: int = 0
 
     fillet_start_x: float = 0.0
-
-    @property
-    def start_x(self) -> float:
-        return 0.0 if self.profile == "flat" else -self.runup
 
     @property
     def landing_zone_x(self) -> float:
@@ -194,7 +189,7 @@ def build_terrain(t: Mapping, mesh: Mapping) -> Terrain:
     """Profile geometry from a validated terrain mapping (see sim.spec)."""
     if t["profile"] == "flat":
         return Terrain(profile="flat", angle=0.0, rise=0.0, fillet_radius=0.0,
-                       lip_radius=None, lip_arc=None, runup=0.0, gap=0.0, washboard=None,
+                       lip_radius=None, lip_arc=None, gap=0.0, washboard=None,
                        points=((0.0, 0.0),), face_start_x=math.nan, lip_x=None,
                        width=float(mesh["width_m"]))
     facet = float(mesh["facet_deg"])
@@ -233,7 +228,7 @@ def build_terrain(t: Mapping, mesh: Mapping) -> Terrain:
     return Terrain(
         profile=t["profile"], angle=alpha, rise=rise, fillet_radius=r_f,
         lip_radius=t.get("lip_radius_m"), lip_arc=t.get("lip_arc_m"),
-        runup=float(t["runup_m"]), gap=float(t["gap_m"]), washboard=washboard,
+        gap=float(t["gap_m"]), washboard=washboard,
         points=tuple(pts), face_start_x=face_start_x, lip_x=pts[-1][0],
         width=float(mesh["width_m"]), washboard_points=n_w, fillet_facets=n_f,
         lip_facets=n_l)

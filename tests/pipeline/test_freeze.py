@@ -3,6 +3,7 @@
 import json
 import shutil
 import subprocess
+from pathlib import Path
 
 import pytest
 
@@ -252,15 +253,18 @@ def test_clean_refreeze_chains_and_verifies(protocol_dir):
 
 
 def test_new_sequence_follows_the_highest_despite_gaps(protocol_dir):
-    """The repository's ci lock has sequences 1, 4, ..., 19: a re-freeze is 20, not 8."""
+    """The repository's ci lock has gaps in its sequences (1, 4, ...): a re-freeze takes
+    the highest plus one, not the count plus one."""
     (protocol_dir / "prereg.lock").write_bytes(
         (repository_protocol("ci") / "prereg.lock").read_bytes())
+    history = _lock(repository_protocol("ci"))["history"]
+    highest = max(e["sequence"] for e in history)
+    assert highest > len(history)                   # the gaps this test is about
     freeze.verify(protocol.load("ci", protocol_dir))
     edit_yaml(protocol_dir / "studies" / "ci_static.yaml", lambda d: d.update(seed=7))
     (entry,) = freeze.freeze(protocol_dir, ["ci"], reason="r")
-    assert entry["sequence"] == 20
-    assert entry["previous_entry_sha256"] == _lock(repository_protocol("ci"))[
-        "history"][-1]["entry_sha256"]
+    assert entry["sequence"] == highest + 1
+    assert entry["previous_entry_sha256"] == history[-1]["entry_sha256"]
     freeze.verify(protocol.load("ci", protocol_dir))
 
 
@@ -270,13 +274,21 @@ def _legacy(lock):
                                 for e in lock["history"]]}
 
 
+MIGRATED = Path(__file__).parent / "reference" / "prereg_at_migration"
+"""The repository's locks as the one-off chain migration (2026-12-17, 50b3f8c) wrote them."""
+
+
 @pytest.mark.parametrize("profile", ["ci", "default"])
 def test_repository_locks_are_the_migration_of_their_legacy_form(profile):
-    """Migration added the chain fields and changed nothing else, and the result checks."""
+    """Migration added the chain fields and changed nothing else, and the result checks;
+    the committed lock extends that history (later freezes only append)."""
     path = repository_protocol(profile) / "prereg.lock"
+    migrated = json.loads((MIGRATED / f"{profile}.lock").read_text())
+    freeze.check_lock(migrated, path)
+    assert freeze.migrate_to_chain(_legacy(migrated), path) == migrated
     committed = json.loads(path.read_text())
     freeze.check_lock(committed, path)
-    assert freeze.migrate_to_chain(_legacy(committed), path) == committed
+    assert committed["history"][:len(migrated["history"])] == migrated["history"]
 
 
 def test_migration_refuses_a_broken_or_migrated_lock(protocol_dir):

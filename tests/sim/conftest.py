@@ -17,7 +17,7 @@ from sim.world import World
 
 TABLETOP_35 = {"profile": "tabletop", "angle_deg": 35.0, "rise_m": 3.0,
                "fillet_radius_m": 10.0, "lip_radius_m": None, "lip_arc_m": None,
-               "runup_m": 50.0, "gap_m": 15.0, "washboard": None}
+               "gap_m": 15.0, "washboard": None}
 
 
 def jump_spec(angle=35.0, speed=13.0, action="neutral", airborne="none", **extra) -> dict:

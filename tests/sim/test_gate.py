@@ -52,7 +52,8 @@ def test_reshape_slows_takeoff(run_cached):
 def test_an_arms_lead_time_sets_its_latch_distance(run_cached):
     """controller.params.t_act_s (paper Sec. III-C, the selector-timing study): a 0.8 s lead
     at 13 m/s latches at the braking bound v²/(2·6) + 2 = 16.1 m instead of v·2.0 = 26 m,
-    so the preset finishes later on the way to the lip."""
+    so the preset finishes nearer the lip. Each run starts approach.settle_s before its own
+    latch point, so both latch, and finish the preset, as long after their start."""
     lead = {"action": "static", "airborne": "none"}
     short = run_cached(jump_spec(action="static", controller={**lead,
                                                               "params": {"t_act_s": 0.8}}))
@@ -60,4 +61,11 @@ def test_an_arms_lead_time_sets_its_latch_distance(run_cached):
     assert default["d_latch_m"] == pytest.approx(26.0, abs=0.2)
     assert short.events["d_latch_m"] == pytest.approx(13.0**2 / 12.0 + 2.0, abs=0.3)
     assert short.events["latch_x_m"] > default["latch_x_m"] + 9.0
-    assert short.events["preset_done_t_s"] > default["preset_done_t_s"]
+    assert short.events["latch_t_s"] == pytest.approx(default["latch_t_s"], abs=0.015)
+    assert short.events["preset_done_t_s"] == pytest.approx(default["preset_done_t_s"],
+                                                            abs=0.015)
+    lip = default["lip_x_m"]
+    done_x = {name: run.trace.x_m[run.trace.t_s >= run.events["preset_done_t_s"]].iloc[0]
+              for name, run in (("short", short), ("default", run_cached(
+                  jump_spec(action="static"))))}
+    assert lip - done_x["short"] < lip - done_x["default"] - 9.0

@@ -21,12 +21,12 @@ RUNS = {
     # the lip arc and the static element preset on the face
     "kicker 20°/14 static": jump_spec(20.0, 14.0, action="static", terrain={
         "profile": "kicker", "angle_deg": 20.0, "rise_m": 3.0, "fillet_radius_m": 10.0,
-        "lip_radius_m": 22.0, "lip_arc_m": 4.89, "runup_m": 50.0, "gap_m": 15.0,
+        "lip_radius_m": 22.0, "lip_arc_m": 4.89, "gap_m": 15.0,
         "washboard": None}),
     # the washboard facets under the wheels before the fillet
     "washboard 35°/13": jump_spec(35.0, 13.0, terrain={
         "profile": "tabletop", "angle_deg": 35.0, "rise_m": 3.0, "fillet_radius_m": 10.0,
-        "lip_radius_m": None, "lip_arc_m": None, "runup_m": 50.0, "gap_m": 15.0,
+        "lip_radius_m": None, "lip_arc_m": None, "gap_m": 15.0,
         "washboard": {"amplitude_m": 0.04, "wavelength_m": 2.0, "count": 8}}),
 }
 

@@ -1,14 +1,15 @@
 """Aerodynamic load (physics.aero; sim.physics.aero).  Documented directions: drag opposes
 the airspeed, so the car takes off slower and flies shorter; the cross-flow pitching
 moment (centre of pressure aft of the COM) turns the nose toward the relative wind, so
-with the nose above the flight path (α > 0, most of a tabletop flight) the in-flight pitch
-rate falls (nose-down) against the run without aero."""
+with the nose above the flight path (α > 0, most of a tabletop flight) it pitches the nose
+down."""
 
+import pybullet as pb
 import pytest
 
 from sim.physics.aero import body_force, pitching_moment
 from sim.vehicle import load_vehicle
-from tests.sim.conftest import jump_spec
+from tests.sim.conftest import jump_spec, zero_g_world
 
 AERO_OFF = {"physics": {"aero": {"enabled": False}}}
 
@@ -22,19 +23,41 @@ def test_force_and_moment_signs():
     assert pitching_moment(p, (13.0, 0.0, 5.0)) > 0.0
 
 
-def _flight(run):
+def _flight(run, steps=None):
+    """Events, flight distance, and the pitch-rate change over the first ``steps`` P1 rows
+    (all of them by default)."""
     ev, tr = run.events, run.trace
     p1 = tr[tr.phase == "P1"]
-    rate_change = p1.pitch_rate_radps.iloc[-1] - p1.pitch_rate_radps.iloc[0]
+    window = p1 if steps is None else p1.iloc[:steps]
+    rate_change = window.pitch_rate_radps.iloc[-1] - window.pitch_rate_radps.iloc[0]
     return ev, p1.x_m.iloc[-1] - p1.x_m.iloc[0], rate_change
 
 
-def test_aero_lowers_speed_distance_and_pitch_rate(run_cached):
-    on, dist_on, rate_on = _flight(run_cached(jump_spec()))
-    off, dist_off, rate_off = _flight(run_cached(jump_spec(vehicle=AERO_OFF)))
+def test_aero_lowers_takeoff_speed_and_flight_distance(run_cached):
+    on, dist_on, _ = _flight(run_cached(jump_spec()))
+    off, dist_off, _ = _flight(run_cached(jump_spec(vehicle=AERO_OFF)))
     assert on["takeoff_v_mps"] < off["takeoff_v_mps"]
     assert dist_on < dist_off
-    assert rate_on < rate_off                               # nose-down in-flight moment
+
+
+@pytest.mark.parametrize("aero", [True, False])
+def test_aero_pitches_the_nose_toward_the_relative_wind_in_flight(aero):
+    """In zero g, the body level and flying at 13 m/s forward and 5 m/s down (the nose
+    above the flight path, α = 21°), nothing but aero acts on the pitch: it turns the nose
+    down (pitch rate < 0) with aero on and leaves it at rest without.  (A whole run cannot
+    show this cleanly: aero also changes the takeoff state and the wheels' spin-down, which
+    move the in-flight pitch rate by as much.)"""
+    veh = load_vehicle(None if aero else AERO_OFF)
+    with zero_g_world(veh) as world:
+        pb.resetBaseVelocity(world.body, (13.0, 0.0, -5.0), (0.0, 0.0, 0.0),
+                             physicsClientId=world.client)
+        for _ in range(50):
+            world.step([0.0] * 4, [0.0] * 4)
+        rate = world.state().pitch_rate
+    if aero:
+        assert rate < -5e-4   # measured -1.5e-3 rad/s (the drag at the chassis offsets part)
+    else:
+        assert abs(rate) < 1e-6
 
 
 def test_aero_flight_passes_the_time_base_check(run_cached):

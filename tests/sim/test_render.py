@@ -18,7 +18,7 @@ from .conftest import TABLETOP_35, flat_spec
 ROLLING = flat_spec(run_id="flat_rolling", entry_speed_mps=3.0, timeout_s=0.5)
 SMALL_JUMP = {"run_id": "small_jump", "entry_speed_mps": 8.0, "timeout_s": 8.0,
               "terrain": {**TABLETOP_35, "angle_deg": 20.0, "rise_m": 1.0,
-                          "fillet_radius_m": 5.0, "runup_m": 25.0, "gap_m": 5.0},
+                          "fillet_radius_m": 5.0, "gap_m": 5.0},
               "controller": {"action": "neutral", "airborne": "dart"}}
 
 

@@ -47,7 +47,7 @@ KICKER = [(20.0, 15.0), (20.0, 16.5), (20.0, 18.0)]
 RULE = OutcomeRule(3, 0.8)
 KICKER_TERRAIN = {"profile": "kicker", "angle_deg": 20.0, "rise_m": 3.0,
                   "fillet_radius_m": 10.0, "lip_radius_m": 35.0, "lip_arc_m": 3.05,
-                  "runup_m": 50.0, "gap_m": 15.0, "washboard": None}
+                  "gap_m": 15.0, "washboard": None}
 
 
 def calmap_rows(points, action="static"):

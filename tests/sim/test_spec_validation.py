@@ -67,3 +67,28 @@ def test_valid_specs_parse():
     assert parse_run_spec(jump_spec()).substeps == 10
     assert parse_run_spec(jump_spec(physics_dt_s=0.0005)).substeps == 20
     assert parse_run_spec(flat_spec()).terrain.lip_x is None
+
+
+def test_a_run_starts_settle_s_before_its_latch_point():
+    """The start (sim.spec.start_x): approach.settle_s at the target speed before the latch
+    point d_latch(target, t_act) before the lip, and at least 5 m before a washboard's first
+    bump; an arm's own t_act_s moves it with the latch point."""
+    from sim.control.approach import latch_distance
+    from tests.sim.conftest import TABLETOP_35
+
+    spec = parse_run_spec(jump_spec(speed=13.0, nuisance={"entry_speed_offset_mps": 0.1}))
+    ap = spec.vehicle.approach
+    target = 13.1
+    assert spec.target_speed_mps == pytest.approx(target)
+    d_latch = latch_distance(target, ap["t_act_s"], ap["a_brake_stop_mps2"], ap["d_margin_m"])
+    assert spec.start_x_m == pytest.approx(spec.terrain.lip_x - d_latch - target * 1.5)
+    base = parse_run_spec(jump_spec(speed=13.0))
+    lead = parse_run_spec(jump_spec(speed=13.0, controller={
+        "action": "static", "airborne": "none", "params": {"t_act_s": 0.8}}))
+    assert lead.start_x_m - base.start_x_m == pytest.approx(
+        latch_distance(13.0, 2.0, ap["a_brake_stop_mps2"], ap["d_margin_m"])
+        - latch_distance(13.0, 0.8, ap["a_brake_stop_mps2"], ap["d_margin_m"]))
+    slow = parse_run_spec(jump_spec(speed=6.0, terrain={
+        **TABLETOP_35, "washboard": {"amplitude_m": 0.04, "wavelength_m": 2.0, "count": 8}}))
+    assert slow.start_x_m == pytest.approx(-16.0 - 5.0)
+    assert parse_run_spec(flat_spec()).start_x_m == 0.0

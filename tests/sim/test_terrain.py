@@ -79,7 +79,7 @@ def test_slow_steep_jump_flies_its_ballistic_flight(angle, run_cached):
     coast in the air (no torque, no contact) none spins up.  With the lip-vertex sign
     error the car 'landed' on the lip 0.3 s after liftoff and spun its wheels past
     400 rad/s."""
-    terrain = {**TABLETOP_35, "angle_deg": angle, "runup_m": 10.0}
+    terrain = {**TABLETOP_35, "angle_deg": angle}
     run = run_cached(jump_spec(angle, 8.0, terrain=terrain))
     ev, trace = run.events, run.trace
     assert ev["reason"] == "ok"

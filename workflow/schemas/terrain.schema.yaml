@@ -36,14 +36,13 @@ $defs:
       fillet_radius_m: {type: "null"}
       lip_radius_m: {type: "null"}
       lip_arc_m: {type: "null"}
-      runup_m: {type: "null"}
       gap_m: {type: "null"}
       washboard: {type: "null"}
   ramp:
     type: object
     additionalProperties: false
     required: [profile, angle_deg, rise_m, fillet_radius_m, lip_radius_m, lip_arc_m,
-               runup_m, gap_m, washboard]
+               gap_m, washboard]
     properties:
       profile: {enum: [tabletop, kicker]}
       angle_deg: {type: number, exclusiveMinimum: 0, maximum: 60}
@@ -51,7 +50,6 @@ $defs:
       fillet_radius_m: {$ref: "#/$defs/pos"}
       lip_radius_m: {oneOf: [{type: "null"}, {$ref: "#/$defs/pos"}]}
       lip_arc_m: {oneOf: [{type: "null"}, {$ref: "#/$defs/pos"}]}
-      runup_m: {$ref: "#/$defs/pos"}
       gap_m: {type: number, minimum: 0}
       washboard: {$ref: "#/$defs/washboard"}
     if: {properties: {profile: {const: kicker}}}

@@ -145,13 +145,18 @@ properties:
     type: object
     additionalProperties: false
     required: [speed_gain_nm_per_mps, t_act_s, a_brake_stop_mps2, a_brake_shape_mps2,
-               d_margin_m, stop_speed_mps, stop_hold_s]
+               d_margin_m, settle_s, stop_speed_mps, stop_hold_s]
     properties:
       speed_gain_nm_per_mps: {$ref: "#/$defs/pos"}
       t_act_s: {$ref: "#/$defs/pos"}
       a_brake_stop_mps2: {$ref: "#/$defs/pos"}
       a_brake_shape_mps2: {$ref: "#/$defs/pos"}
       d_margin_m: {$ref: "#/$defs/nonneg"}
+      settle_s:
+        description: >
+          a run starts this long (at its target speed) before its latch point, so that the
+          placement transient has decayed (sim.spec.start_x)
+        $ref: "#/$defs/pos"
       stop_speed_mps: {$ref: "#/$defs/pos"}
       stop_hold_s: {$ref: "#/$defs/pos"}
   run:

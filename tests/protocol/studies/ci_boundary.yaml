@@ -21,19 +21,19 @@ boundary:
 conditions:
   - id: a20_r1_v7_5
     terrain: tabletop_20
-    terrain_overrides: {rise_m: 1.0, fillet_radius_m: 5.0, runup_m: 25.0, gap_m: 5.0}
+    terrain_overrides: {rise_m: 1.0, fillet_radius_m: 5.0, gap_m: 5.0}
     entry_speed_mps: 7.5
   - id: a20_r1_v8_5
     terrain: tabletop_20
-    terrain_overrides: {rise_m: 1.0, fillet_radius_m: 5.0, runup_m: 25.0, gap_m: 5.0}
+    terrain_overrides: {rise_m: 1.0, fillet_radius_m: 5.0, gap_m: 5.0}
     entry_speed_mps: 8.5
   - id: a25_r1_v7_5
     terrain: tabletop_25
-    terrain_overrides: {rise_m: 1.0, fillet_radius_m: 5.0, runup_m: 25.0, gap_m: 5.0}
+    terrain_overrides: {rise_m: 1.0, fillet_radius_m: 5.0, gap_m: 5.0}
     entry_speed_mps: 7.5
   - id: a25_r1_v8_5
     terrain: tabletop_25
-    terrain_overrides: {rise_m: 1.0, fillet_radius_m: 5.0, runup_m: 25.0, gap_m: 5.0}
+    terrain_overrides: {rise_m: 1.0, fillet_radius_m: 5.0, gap_m: 5.0}
     entry_speed_mps: 8.5
 arms:
   - {id: dart, controller: dart}

@@ -14,7 +14,7 @@ physics_dt_s: 0.001
 conditions:
   - id: a20_r1_v8
     terrain: tabletop_20
-    terrain_overrides: {rise_m: 1.0, fillet_radius_m: 5.0, runup_m: 25.0, gap_m: 5.0}
+    terrain_overrides: {rise_m: 1.0, fillet_radius_m: 5.0, gap_m: 5.0}
     entry_speed_mps: 8.0
   - {id: located_gap, located_from: ci_boundary}
   - {id: located_valley, located_from: ci_ladder}
