@@ -49,7 +49,7 @@ cases: $(NATIVE)
 test-slurm: $(NATIVE)
 	tools/test_slurm.sh
 
-lint: $(NATIVE)
+lint: $(STAMP)
 	$(BIN)/ruff check .
 
 bench: $(NATIVE)
@@ -57,10 +57,10 @@ bench: $(NATIVE)
 	$(BIN)/python benchmarks/bench_stats.py
 	$(BIN)/python benchmarks/bench_pipeline.py
 
-freeze: $(NATIVE)
+freeze: $(STAMP)
 	$(BIN)/python -m pipeline --protocol-dir $(PROTOCOL_DIR) freeze $(if $(REASON),--reason "$(REASON)")
 
-unlock: $(NATIVE)
+unlock: $(STAMP)
 	$(BIN)/snakemake --workflow-profile workflow/profiles/$(PROFILE) --unlock \
 	  --config protocol_profile=$(PROTOCOL) protocol_dir=$(PROTOCOL_DIR)
 

@@ -107,9 +107,6 @@ class _Loop:
         self.veh, self.ter = veh, ter
         self.world = start_world(client, spec, forces)
         self.speed = SpeedController(veh, spec.target_speed_mps)
-        #: latch lead time (s): the arm's controller.params.t_act_s, else the vehicle's
-        self.t_act_s = (spec.params["t_act_s"] if spec.params["t_act_s"] is not None
-                        else veh.approach["t_act_s"])
         self.events = new_events()
         self.trace = Trace()
         self.phase = "P0"
@@ -271,7 +268,7 @@ class _Loop:
             v = s.forward_speed
             d_lip = math.inf if ter.lip_x is None else ter.lip_x - s.pos[0]
             if ev["action_executed"] == "none" and self.phase == "P0":
-                d_latch = latch_distance(v, self.t_act_s, ap["a_brake_stop_mps2"],
+                d_latch = latch_distance(v, self.spec.t_act_s, ap["a_brake_stop_mps2"],
                                          ap["d_margin_m"])
                 if ter.lip_x is None or d_lip <= d_latch:
                     self._latch(t, s, v, d_lip, math.nan if ter.lip_x is None else d_latch)

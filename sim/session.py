@@ -17,7 +17,7 @@ import pybullet as pb
 from sim.native import load as load_native
 from sim.run import Run, StepHook, execute
 from sim.spec import RunSpec, parse_run_spec
-from sim.world import FORCE_FORMS
+from sim.world import check_forces
 
 
 class Session:
@@ -26,8 +26,7 @@ class Session:
     instead of failing every run) or ``"python"`` (sim.physics.forces; bit-identical)."""
 
     def __init__(self, nuisance: Mapping | None = None, forces: str = "compiled"):
-        if forces not in FORCE_FORMS:
-            raise ValueError(f"forces: must be one of {sorted(FORCE_FORMS)}, got {forces!r}")
+        check_forces(forces)
         if forces == "compiled":
             load_native()
         self.nuisance = dict(nuisance or {})

@@ -82,6 +82,8 @@ class RunSpec:
     substeps: int
     target_speed_mps: float = 0.0
     """The approach's target: the entry speed with the nuisance speed offsets (m/s)."""
+    t_act_s: float = 0.0
+    """The latch lead time: the arm's ``controller.params.t_act_s``, else the vehicle's."""
     start_x_m: float = 0.0
     """Where the car starts (before the pair's ``start_offset_m``; ``start_x``)."""
 
@@ -398,7 +400,7 @@ def parse_run_spec(spec: Mapping, session_nuisance: Mapping | None = None) -> Ru
     return RunSpec(run_id=run_id, meta=meta, terrain=terrain, entry_speed_mps=speed,
                    action=action, airborne=airborne, speed_gate=speed_gate, params=params,
                    vehicle=vehicle, nuisance=nuisance, timeout_s=timeout, physics_dt_s=dt,
-                   substeps=substeps, target_speed_mps=target,
+                   substeps=substeps, target_speed_mps=target, t_act_s=t_act,
                    start_x_m=start_x(terrain, vehicle, target, t_act))
 
 

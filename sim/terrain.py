@@ -66,6 +66,7 @@ class Terrain:
     washboard_points: int = 0        # points of ``points`` before the fillet
     fillet_facets: int = 0
     lip_facets: int = 0
+    lip_centre: tuple[float, float] | None = None   # centre of the kicker lip's arc
 
     fillet_start_x: float = 0.0
 
@@ -108,10 +109,9 @@ class Terrain:
         arcs = [(nw + 1, nf, 0.0, self.fillet_radius, self.fillet_radius, 1.0, -1.0, 0.0,
                  self.angle / nf)]
         if nl:
-            x1, z1 = self.points[nw + nf + 1]
             r, sweep = self.lip_radius, self.lip_arc / self.lip_radius
-            arcs.append((face + 1, nl, x1 + r * math.sin(self.angle),
-                         z1 - r * math.cos(self.angle), r, -1.0, 1.0, self.angle, -sweep / nl))
+            arcs.append((face + 1, nl, *self.lip_centre, r, -1.0, 1.0, self.angle,
+                         -sweep / nl))
         strip = None
         if nw:
             _, lam, count = self.washboard
@@ -199,6 +199,7 @@ def build_terrain(t: Mapping, mesh: Mapping) -> Terrain:
     wb = t.get("washboard")
     washboard = None
     n_w = n_l = 0
+    centre = None
     if wb:
         amp, lam, count = float(wb["amplitude_m"]), float(wb["wavelength_m"]), int(wb["count"])
         washboard = (amp, lam, count)
@@ -220,7 +221,7 @@ def build_terrain(t: Mapping, mesh: Mapping) -> Terrain:
     x_face1 = face_start_x + (z_face1 - z_face0) / math.tan(alpha)
     pts.append((x_face1, z_face1))
     if t["profile"] == "kicker":
-        cx, cz = x_face1 + r_l * math.sin(alpha), z_face1 - r_l * math.cos(alpha)
+        cx, cz = centre = (x_face1 + r_l * math.sin(alpha), z_face1 - r_l * math.cos(alpha))
         n_l = _arc_steps(sweep, facet)
         for k in range(1, n_l + 1):
             phi = alpha - sweep * k / n_l
@@ -231,7 +232,7 @@ def build_terrain(t: Mapping, mesh: Mapping) -> Terrain:
         gap=float(t["gap_m"]), washboard=washboard,
         points=tuple(pts), face_start_x=face_start_x, lip_x=pts[-1][0],
         width=float(mesh["width_m"]), washboard_points=n_w, fillet_facets=n_f,
-        lip_facets=n_l)
+        lip_facets=n_l, lip_centre=centre)
 
 
 def face_rise_m(t: Mapping) -> float:

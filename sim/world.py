@@ -36,6 +36,12 @@ FORCE_FORMS = {"compiled": compiled, "python": ForceLaws}
 """The two forms of the per-sub-step force laws (``World(forces=...)``)."""
 
 
+def check_forces(forces: str) -> None:
+    """Refuse a form of the force laws other than ``FORCE_FORMS``' (ValueError)."""
+    if forces not in FORCE_FORMS:
+        raise ValueError(f"forces: must be one of {sorted(FORCE_FORMS)}, got {forces!r}")
+
+
 @dataclass(frozen=True)
 class State:
     """Vehicle state at one control step.  Pose and velocity are the chassis COM's."""
@@ -121,8 +127,7 @@ class World:
                             for j in self.all_joints]
         self.base_mass = pb.getDynamicsInfo(self.body, -1, physicsClientId=cid)[0]
         self.total_mass = self.base_mass + sum(self.link_masses)
-        if forces not in FORCE_FORMS:
-            raise ValueError(f"forces: must be one of {sorted(FORCE_FORMS)}, got {forces!r}")
+        check_forces(forces)
         self.forces = FORCE_FORMS[forces](vehicle, terrain, physics_dt, self.damper, self.mu,
                                           self.total_mass)
         self.forces.bind(pb, cid, self.body, self.all_joints, self.wheel_joints)
