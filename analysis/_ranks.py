@@ -12,6 +12,9 @@
 - Sign test: ``scipy.stats.binomtest(#positive, #nonzero, 0.5)``, zeros dropped.
 
 All differences zero (no information): p = 1 for both tests.
+
+``scipy.stats`` is imported by the first test, not with this module: it is a second of
+CPU per process, and most of a profile's statistics jobs never run a rank test.
 """
 
 from __future__ import annotations
@@ -19,7 +22,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy import stats
 
 from ._checks import as_float_vector, check_alternative
 
@@ -77,6 +79,8 @@ def wilcoxon_exact(differences, alternative: str = "greater") -> WilcoxonResult:
     n_zero = int(d.size - nz.size)
     if nz.size == 0:
         return WilcoxonResult(0.0, 1.0, 0, n_zero, alternative, "exact")
+    from scipy import stats  # deferred: a second of CPU, paid only by a rank test
+
     ranks = stats.rankdata(np.abs(nz), method="average")
     w_plus = float(ranks[nz > 0].sum())
     has_ties = np.unique(np.abs(nz)).size < nz.size
@@ -105,5 +109,9 @@ def sign_test(differences, alternative: str = "greater") -> SignTestResult:
     alternative = check_alternative(alternative)
     k = int(np.sum(d > 0))
     n = int(np.sum(d != 0))
-    pvalue = 1.0 if n == 0 else float(stats.binomtest(k, n, 0.5, alternative=alternative).pvalue)
+    if n == 0:
+        return SignTestResult(k, n, int(d.size), 1.0, alternative)
+    from scipy import stats  # deferred: a second of CPU, paid only by a sign test
+
+    pvalue = float(stats.binomtest(k, n, 0.5, alternative=alternative).pvalue)
     return SignTestResult(k, n, int(d.size - n), pvalue, alternative)

@@ -59,6 +59,13 @@ REBUILD = ("delete it and run again: the workflow rebuilds it and everything mad
 """What a refusal of the end-of-run verification (``verify``) tells the user to do."""
 
 
+REVALIDATED = ("check", "verify")
+"""The commands that re-run the protocol's checks (schema, sanity, semantics, design). Every
+other command is a job of the workflow, which ran them on the same files with the same code
+when it was parsed: a job verifies the protocol by its frozen hash only
+(``freeze.load_frozen(revalidate=False)``), 0.4 CPU s less for each of a profile's jobs."""
+
+
 def stage(module: str, function: str) -> Callable[..., Any]:
     """The job function ``function`` of stage module ``module``, imported when called: each
     command imports only its own stage (a session job neither the statistics nor the
@@ -213,7 +220,7 @@ def main(argv: list[str] | None = None) -> int:
         else:
             args.job(args, freeze.load_frozen(args.profile, args.protocol_dir,
                                               stage2_lock=args.stage2_lock,
-                                              revalidate=args.command != "session"))
+                                              revalidate=args.command in REVALIDATED))
     except ProtocolError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2

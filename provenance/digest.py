@@ -28,9 +28,19 @@ def arrow_sha256(table: pa.Table) -> str:
     return hashlib.sha256(sink.getvalue().to_pybytes()).hexdigest()
 
 
+def read_parquet(source) -> pa.Table:
+    """The whole Parquet table at ``source`` (a path or a buffer) as every hash takes it:
+    read by ``pq.ParquetFile``, which gives the arrays ``pq.read_table`` gives (the same
+    hash for every record of the default profile) without importing ``pyarrow.dataset``,
+    so that a session process writing its records does not pay that import."""
+    with pq.ParquetFile(source) as parquet:
+        return parquet.read()
+
+
 def table_sha256(path: Path) -> str:
-    """The content hash of the Parquet table at ``path`` (``arrow_sha256`` of it as read)."""
-    return arrow_sha256(pq.read_table(path))
+    """The content hash of the Parquet table at ``path`` (``arrow_sha256`` of it as read,
+    ``read_parquet``)."""
+    return arrow_sha256(read_parquet(path))
 
 
 def spec_sha256(spec: dict[str, Any]) -> str:

@@ -117,20 +117,22 @@ def written_content_sha256(table: pa.Table) -> str:
     written to Parquet in memory and read back (the form every reader hashes)."""
     sink = pa.BufferOutputStream()
     pq.write_table(table, sink)
-    return digest.arrow_sha256(pq.read_table(pa.BufferReader(sink.getvalue())))
+    return digest.arrow_sha256(digest.read_parquet(pa.BufferReader(sink.getvalue())))
 
 
 def _column(values: list) -> pa.Array:
     """One column as ``pa.Table.from_pandas(pd.DataFrame(...))`` types it: strings as
     large_string, booleans as bool, numbers as int64 when all are integers and none is
     missing, else as double (also when every value is missing); anything else as Arrow
-    infers it; a missing value (None or NaN) as null.  Arrow infers the type first (in C),
-    then the three cases where pandas types differently are cast."""
+    infers it; a missing value (None or NaN) as null.  Arrow infers the type first (in C);
+    in the three cases where pandas types differently the column is converted again with
+    pandas' type (not cast: a cast imports ``pyarrow.compute``, a tenth of a second of a
+    session process's start)."""
     array = pa.array(values, from_pandas=True)
     if pa.types.is_string(array.type):
-        return array.cast(pa.large_string())
+        return pa.array(values, type=pa.large_string(), from_pandas=True)
     if pa.types.is_null(array.type) or (pa.types.is_int64(array.type) and array.null_count):
-        return array.cast(pa.float64())
+        return pa.array(values, type=pa.float64(), from_pandas=True)
     return array
 
 

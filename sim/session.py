@@ -39,7 +39,13 @@ class Session:
 
     def run(self, spec: Mapping, on_step: StepHook | None = None) -> Run:
         """Run one spec; ``on_step`` (optional) observes every step (sim.run.StepHook)."""
-        return execute(self.client, self.validate(spec), dict(spec), on_step, self.forces)
+        return self.run_parsed(self.validate(spec), spec, on_step)
+
+    def run_parsed(self, parsed: RunSpec, spec: Mapping,
+                   on_step: StepHook | None = None) -> Run:
+        """Run ``spec`` as ``validate(spec)`` parsed it (``parsed``), without parsing it
+        again: a session job validates every run before the first one runs."""
+        return execute(self.client, parsed, dict(spec), on_step, self.forces)
 
     def close(self) -> None:
         if self.client is not None:

@@ -43,7 +43,7 @@ def run_spec_file(spec_path: Path | str, runs_path: Path | str, trace_path: Path
         records = []
         trace: dict[str, list] = {"run_id": [], **{c: [] for c in COLUMNS}}
         for raw, spec in zip(runs, specs, strict=True):
-            run = session.run(raw)
+            run = session.run_parsed(spec, raw)
             records.append(run_record(run, spec))
             rows = len(run.telemetry)
             trace["run_id"] += [run.run_id] * rows

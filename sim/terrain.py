@@ -22,22 +22,20 @@ import itertools
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass
-from pathlib import Path
 
 import numpy as np
-import yaml
 
 from sim.native import load as load_native
+from sim.protocol_files import PROTOCOL_DIR, read_yaml
 
-TERRAIN_YAML = Path(__file__).resolve().parents[1] / "protocol" / "terrain.yaml"
+TERRAIN_YAML = PROTOCOL_DIR / "terrain.yaml"
 PROFILES = ("flat", "tabletop", "kicker")
 _REACH_M = 1.0      # the nearest-point search is exact within this distance of the surface
 
 
 @functools.cache
 def _mesh_section() -> tuple:
-    with open(TERRAIN_YAML, encoding="utf-8") as fh:
-        return tuple(yaml.safe_load(fh)["mesh"].items())
+    return tuple(read_yaml(TERRAIN_YAML)["mesh"].items())
 
 
 def load_mesh_defaults() -> dict:

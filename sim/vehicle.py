@@ -25,24 +25,22 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
 
-import yaml
-
 from sim.physics.aero import Aero
 from sim.physics.motor import Motor
 from sim.physics.tyre import Tyre
 from sim.physics.tyre import rim_radius as tyre_rim_radius
 from sim.physics.tyre import static_deflection as tyre_static_deflection
 from sim.physics.wheel_drag import WheelDrag
+from sim.protocol_files import PROTOCOL_DIR, read_yaml
 
 CORNERS = ("fl", "fr", "rl", "rr")
 GRAVITY_MPS2 = 9.81
-PROTOCOL_DIR = Path(__file__).resolve().parents[1] / "protocol"
 VEHICLE_YAML = PROTOCOL_DIR / "vehicle.yaml"
 
 
 @functools.cache
 def _parsed_protocol_vehicle() -> dict:
-    return yaml.safe_load(VEHICLE_YAML.read_text(encoding="utf-8"))
+    return read_yaml(VEHICLE_YAML)
 
 
 def load_protocol_vehicle() -> dict:

@@ -365,7 +365,7 @@ def load_frozen(profile: str, root: Path = loader.PROTOCOL_DIR,
     disagrees with every stage-2 lock entry, and the refusal must name the edited file, not
     blame the lock.
 
-    ``revalidate=False`` (the session jobs, thousands per profile) verifies the protocol by
+    ``revalidate=False`` (the workflow's jobs, thousands per profile) verifies the protocol by
     its frozen hash instead of re-validating it: the files are parsed strictly and their
     hash must equal the frozen one, which the workflow validated and design-checked with
     this code when it was parsed (``workflow/rules/protocol.smk``), before any job."""

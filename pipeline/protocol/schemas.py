@@ -4,17 +4,25 @@ and the validation that names the file, the field and the rule of the first viol
 A schema is read once per process and file version; the loader validates every file of a
 profile's closure against its schema, and the semantic rules validate merged parameter
 blocks against parts of one.
+
+``jsonschema`` is imported by the first validation, not with this module: a session job
+loads the frozen protocol without validating it (``freeze.load_frozen``), and the import
+is about a tenth of its start-up.
 """
+
+from __future__ import annotations
 
 from functools import cache
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-import jsonschema
 import yaml
 
 from pipeline.protocol import strict_yaml
 from pipeline.protocol.errors import ProtocolError
+
+if TYPE_CHECKING:
+    import jsonschema
 
 SCHEMA_DIR = Path(__file__).resolve().parents[2] / "workflow" / "schemas"
 
@@ -73,7 +81,8 @@ def _most_relevant(error: jsonschema.ValidationError) -> jsonschema.ValidationEr
         viable = [errs for errs in branches.values()
                   if not any(e.validator == "const" for e in errs)]
         if not viable:
-            return jsonschema.exceptions.best_match([error])
+            from jsonschema.exceptions import best_match  # deferred: see the module doc
+            return best_match([error])
         errs = min(viable, key=len)
         error = sorted(errs, key=lambda e: (format_path(e.absolute_path), e.validator))[0]
     return error
@@ -90,6 +99,8 @@ def _error_detail(error: jsonschema.ValidationError) -> str:
 
 def validate(document: Any, schema: dict, file: str) -> None:
     """Raise ``ProtocolError`` for the first (by field path) schema violation."""
+    import jsonschema  # deferred: a job that only verifies the frozen hash never validates
+
     validator = jsonschema.Draft202012Validator(schema)
     errors = sorted(validator.iter_errors(document),
                     key=lambda e: (format_path(e.absolute_path), e.validator))

@@ -101,7 +101,9 @@ def test_a_spec_that_does_not_read_back_is_refused_by_name(tmp_path, edit, says)
 
 def test_a_session_process_imports_neither_pandas_nor_scipy(tmp_path):
     """A session without selector runs writes its Arrow tables without pandas (0.6 s of
-    the process's start) and never reaches the selector's LP (scipy)."""
+    the process's start) and never reaches the selector's LP (scipy); writing and hashing
+    its tables imports neither ``pyarrow.compute`` (a cast) nor ``pyarrow.dataset``
+    (``pq.read_table``), 0.1 s together."""
     spec = jump_spec(timeout_s=0.3)
     spec["run_id"] = "unit/s01/p1/neutral"
     path = tmp_path / "session.json"
@@ -109,7 +111,8 @@ def test_a_session_process_imports_neither_pandas_nor_scipy(tmp_path):
     code = ("import sys; from sim.session_job import run_spec_file; "
             f"run_spec_file({str(path)!r}, {str(tmp_path / 'r.parquet')!r}, "
             f"{str(tmp_path / 't.parquet')!r}); "
-            "print(sorted(m for m in ('pandas', 'scipy') if m in sys.modules))")
+            "print(sorted(m for m in ('pandas', 'scipy', 'pyarrow.compute', 'pyarrow.dataset')"
+            " if m in sys.modules))")
     done = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True,
                           text=True, check=True)
     assert done.stdout.strip() == "[]"

@@ -1,5 +1,6 @@
 """Helpers shared by the rules: interpreter, profile, paths, logs, input functions."""
 
+import compileall
 import math
 import re
 import shlex
@@ -47,6 +48,16 @@ def code_stamp(name):
     packages, exclude = CODE_SETS[name]
     provenance.refresh_code_stamp(Path(path), Path("."), packages, exclude)
     return path
+
+
+def compile_packages():
+    """Compile the bytecode of every package a job imports (``CODE_SETS``), once per
+    invocation, before any job starts: each of the profile's hundreds of job processes then
+    reads it instead of compiling some 130 modules itself (0.2 CPU s a process), which is
+    what happens where ``PYTHONDONTWRITEBYTECODE`` is set. An up-to-date file is left as it
+    is; ``__pycache__/`` is ignored by git and by the code stamps (``*.py`` and ``*.c``)."""
+    for package in sorted({p for packages, _ in CODE_SETS.values() for p in packages}):
+        compileall.compile_dir(package, quiet=1)
 
 
 def log_file(stage, name):

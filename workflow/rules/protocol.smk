@@ -1,5 +1,5 @@
 """Protocol stage, at parse time: validate, freeze check, design check, stamp; then the
-code stamps (common.smk), once the protocol passed.
+code stamps and the packages' bytecode (common.smk), once the protocol passed.
 
 The checks run whenever the workflow is parsed (also for a dry run and on every
 cluster node), so an edited but not re-frozen protocol is refused before any job
@@ -23,6 +23,7 @@ except ProtocolError as exc:
     raise WorkflowError(f"protocol refused: {exc}") from None
 freeze.refresh_stamp(PROTOCOL, CHECK)
 CODE = {name: code_stamp(name) for name in CODE_SETS}
+compile_packages()
 
 
 wildcard_constraints:
