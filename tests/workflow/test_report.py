@@ -6,10 +6,12 @@ import zipfile
 from pathlib import Path
 
 import pyarrow.parquet as pq
+import pytest
 import yaml
 
 import provenance
 from pipeline import calibration, layout, replays
+from pipeline.report.render import browser
 from pipeline.report.render.figures import FIGURES
 from pipeline.report.sections import claims
 
@@ -17,7 +19,21 @@ from .conftest import CI_PROTOCOL, ci_protocol, snakemake
 
 
 def _section(text: str, heading: str) -> str:
-    return text.split(f"\n## {heading}\n")[1].split("\n## ")[0]
+    """The Markdown section under ``## heading`` or ``### heading``, up to the next heading
+    of its level or above."""
+    lines = text.splitlines()
+    start = next(i for i, line in enumerate(lines) if line.lstrip("#") == f" {heading}"
+                 and line.startswith("##"))
+    level = len(lines[start]) - len(lines[start].lstrip("#"))
+    end = next((i for i in range(start + 1, len(lines))
+                if lines[i].startswith("#") and len(lines[i]) - len(lines[i].lstrip("#"))
+                <= level), len(lines))
+    return "\n".join(lines[start + 1:end])
+
+
+def _cell_text(cell: str) -> str:
+    """A Markdown table cell as plain text: a [link](#anchor) as its text, **bold** unbolded."""
+    return re.sub(r"\[([^\]]*)\]\([^)]*\)", r"\1", cell).replace("**", "").strip()
 
 
 def _report_script(page: str, name: str):
@@ -48,8 +64,9 @@ def test_report_files_exist(ci_run):
     figures = {p.name for p in (ci_run / layout.REPORT_FIGURES).glob("*.png")}
     # speed_ladder: ci_stage2's contrasts sit at two speeds of one ramp (8 m/s and the
     # located 7.5 m/s)
-    assert figures == {"outcome_rates.png", "stroke_traces.png", "boundary_scan.png",
-                       "speed_ladder.png", "replay_ci_selector_a20_r1_v8_s1_p1.png"}
+    assert figures == {"forest.png", "outcome_rates.png", "stroke_traces.png",
+                       "boundary_scan.png", "speed_ladder.png",
+                       "replay_ci_selector_a20_r1_v8_s1_p1.png"}
     for name in figures:
         assert (ci_run / layout.REPORT_FIGURES / name).read_bytes()[:4] == b"\x89PNG"
     text = (ci_run / layout.REPORT).read_text()
@@ -93,10 +110,13 @@ def test_selector_execution_section_for_ci_gate(ci_run):
         assert f"| a20_r1_v8_5 | {arm} | 2 | 2/2 | 2 | 0 | 0 | 0/0 |" in section, arm
     assert "| ci_tabletop_r1 | 20 | 7.5 | 0 | 2 | 0 | False |" in section
     assert "| ci_tabletop_r1 | 20 | 8.5 | 2 | 2 | 1 | True |" in section
-    claims_md = _section((ci_run / layout.REPORT).read_text(), "Paper claims")
-    row = next(line for line in claims_md.splitlines() if line.startswith("| selector_execution"))
+    text = (ci_run / layout.REPORT).read_text()
+    row = next(line for line in _section(text, "Paper claims").splitlines()
+               if line.startswith("| [selector_execution](#claim-selector_execution) |"))
     assert "ci_gate/a20_r1_v7_5/dart_gated: 2/2 decisions" in row
-    assert row.rstrip().endswith(f"| {claims.DESCRIPTIVE} |")
+    assert row.rstrip().endswith(f"| **{claims.DESCRIPTIVE}** |")
+    detail = _section(text, "Claims in detail")
+    assert "ci_gate/a20_r1_v7_5/dart_s_gated: 2/2 decisions" in detail   # ours, in full
 
 
 def test_perturbation_audit_section_for_ci_calibration(ci_run):
@@ -136,7 +156,7 @@ def test_branch_fidelity_section_for_ci_calibration(ci_run):
 
 
 def test_every_contrast_appears_exactly_once(ci_run):
-    section = _section((ci_run / layout.REPORT).read_text(), "Contrasts")
+    section = _section((ci_run / layout.REPORT).read_text(), "Every contrast, every column")
     tex = (ci_run / layout.REPORT_TABLES / "contrasts.tex").read_text()
     ids = _contrast_ids(ci_run)
     assert ids
@@ -156,9 +176,10 @@ def test_claims_table_has_one_row_per_paper_claim_with_a_verdict(ci_run):
     lines = section.splitlines()
     header = next(line for line in lines if line.startswith("| claim |"))
     columns = [c.strip() for c in header.strip("|").split("|")]
-    rows = [[c.strip() for c in line.strip("|").split(" | ")]
+    rows = [[_cell_text(c) for c in line.strip("|").split(" | ")]
             for line in lines[lines.index(header) + 2:] if line.startswith("| ")]
     assert [r[0] for r in rows] == [c["id"] for c in paper]
+    assert all(f"[{c['id']}](#claim-{c['id']})" in section for c in paper)   # linked
     verdicts = {r[0]: r[columns.index("verdict")] for r in rows}
     assert set(verdicts.values()) <= set(claims.VERDICTS)
     assert verdicts["static_pitch"] == claims.DESCRIPTIVE            # ci_static has nose_up
@@ -255,5 +276,33 @@ def test_replay_is_drawn_verified_and_in_the_report(ci_run):
     assert "session 1, pair 1: arms dart, dart_s" in section
     assert "verified against the recorded events" in section
     html = (ci_run / layout.REPORT_HTML).read_text()
-    replay_html = html.split("<h2>Replays</h2>")[1].split("<h2>")[0]
+    replay_html = html.split('<h2 id="replays">Replays</h2>')[1].split("<h2")[0]
     assert replay_html.count('src="data:image/png;base64,') == 1
+
+
+def test_the_report_reads_in_a_browser(ci_run):
+    """Headless Chromium at 1400 x 900: the verdict counts and the claims table start on the
+    first screen, no table is wider than the page, every anchor resolves and every image
+    loads; a screenshot of the first screen is written beside the report."""
+    if not browser.CHROMIUM.exists():
+        pytest.skip(f"no Chromium at {browser.CHROMIUM}: `apt-get install chromium` "
+                    "(.ci/run installs it where it can)")
+    page = ci_run / layout.REPORT_HTML
+    check = browser.check_page(page, 1400, 900, first_screen=("#verdicts", "#claims"))
+    assert check.problems() == []
+    assert all(p.found and p.in_first_screen for p in check.first_screen)
+    assert check.table_count > 10 and not check.scrolls_sideways
+    shot = browser.screenshot(page, ci_run / layout.REPORT_DIR / "first_screen.png", 1400, 900)
+    assert shot.read_bytes()[:4] == b"\x89PNG"
+
+
+def test_markdown_and_html_carry_the_same_claims_and_anchors(ci_run):
+    """One document model: every claim's verdict and every anchor of the HTML are in the
+    Markdown too."""
+    text = (ci_run / layout.REPORT).read_text()
+    page = (ci_run / layout.REPORT_HTML).read_text()
+    anchors = re.findall(r' id="([^"]+)"', page)
+    assert len(anchors) == len(set(anchors)) > 30
+    assert all(f'<a id="{a}"></a>' in text for a in anchors)
+    for href in re.findall(r'href="#([^"]+)"', page):
+        assert href in anchors, href

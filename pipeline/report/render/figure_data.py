@@ -16,11 +16,46 @@ import math
 import numpy as np
 import pandas as pd
 
+from pipeline.report import paper_values
+from pipeline.report.sections.contrasts import display_scale, scaled
+
 FRONT, REAR = ("fl", "fr"), ("rl", "rr")
 
 
+FOREST_STATUSES = ("confirmatory", "descriptive")
+FOREST_COLUMNS = ["family", "id", "status", "unit", "effect", "ci_low", "ci_high",
+                  "significant", "paper_value", "paper_low", "paper_high"]
+
+
+def forest_rows(effects: pd.DataFrame, alpha: float) -> pd.DataFrame:
+    """One row per confirmatory or descriptive contrast with an effect, in profile order:
+    family, id, status, display unit, effect and cluster interval in that unit,
+    ``significant`` (Holm p < ``alpha``), and the paper's value or range in the same unit
+    (NaN where the paper states none or states it in another unit)."""
+    rows = []
+    for r in effects.to_dict("records"):
+        effect = scaled(r, "effect") if r["status"] in FOREST_STATUSES else math.nan
+        if math.isnan(effect):
+            continue
+        unit = display_scale(r["endpoint"], bool(r["binary"]))[1]
+        paper = paper_values.paper_effect(r["id"])
+        same = paper is not None and paper.unit == paper_values.display_unit(r["endpoint"])
+        value = paper.value if same and paper.value is not None else math.nan
+        low = paper.low if same and paper.low is not None else math.nan
+        high = paper.high if same and paper.high is not None else math.nan
+        p_holm = r.get("p_holm")
+        rows.append({"family": r["family"], "id": r["id"], "status": r["status"],
+                     "unit": unit, "effect": effect, "ci_low": scaled(r, "ci_low"),
+                     "ci_high": scaled(r, "ci_high"),
+                     "significant": bool(p_holm is not None and not pd.isna(p_holm)
+                                         and p_holm < alpha),
+                     "paper_value": value, "paper_low": low, "paper_high": high})
+    return pd.DataFrame(rows, columns=FOREST_COLUMNS)
+
+
 def outcome_rates(effects: pd.DataFrame) -> pd.DataFrame:
-    """One row per arm of every two-arm binary contrast: k, n, k/n and Wilson bounds."""
+    """One row per arm of every two-arm binary contrast: k, n, k/n and Wilson bounds, and
+    the paper's k/n of that arm where it states one (``paper_k``, ``paper_n``; NaN else)."""
     rows = []
     binary = effects[effects["binary"].astype(bool) & effects["arm_a"].notna()]
     for r in binary.to_dict("records"):
@@ -28,13 +63,17 @@ def outcome_rates(effects: pd.DataFrame) -> pd.DataFrame:
             k, n = r[f"k_{side}"], r[f"n_{side}"]
             if pd.isna(n) or int(n) == 0:
                 continue
+            paper = paper_values.paper_rates(r["id"]).get(r[f"arm_{side}"])
             rows.append({"study": r["study"], "contrast": r["id"], "condition": r["condition"],
                          "endpoint": r["endpoint"], "arm": r[f"arm_{side}"], "k": int(k),
                          "n": int(n), "rate": int(k) / int(n),
                          "wilson_low": float(r[f"wilson_{side}_low"]),
-                         "wilson_high": float(r[f"wilson_{side}_high"])})
+                         "wilson_high": float(r[f"wilson_{side}_high"]),
+                         "paper_k": paper.k if paper else math.nan,
+                         "paper_n": paper.n if paper else math.nan})
     return pd.DataFrame(rows, columns=["study", "contrast", "condition", "endpoint", "arm",
-                                       "k", "n", "rate", "wilson_low", "wilson_high"])
+                                       "k", "n", "rate", "wilson_low", "wilson_high",
+                                       "paper_k", "paper_n"])
 
 
 #: ladder kinds: x column, columns held fixed within a series, terrain profile kinds

@@ -13,17 +13,21 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 import pandas as pd
 from matplotlib.figure import Figure
 from matplotlib.patches import Rectangle
 
 from analysis.endpoints import EndpointParams, find_events
 from pipeline import tables
-from pipeline.report import inputs
+from pipeline.report import inputs, paper_values
 from pipeline.report.render import figure_data
+from pipeline.report.sections.contrasts import display_scale
 
 CORNERS = ("fl", "fr", "rl", "rr")
 TRACE_SPAN_S = (-1.0, 0.5)          # stroke-trace time axis around liftoff (s)
+PAPER_COLOR = "#c0392b"             # the paper's values, in every figure
+OURS_COLOR = "#1f4e79"
 
 
 @dataclass(frozen=True)
@@ -63,23 +67,82 @@ def _save(fig, path: Path) -> None:
     fig.savefig(path, dpi=110, metadata={"Software": None})
 
 
+def prepare_forest(data: FigureInputs):
+    if data.effects.empty:
+        return None
+    rows = figure_data.forest_rows(data.effects, data.protocol.analysis["alpha"])
+    return rows if not rows.empty else None
+
+
+def _paper_marks(ax, y, value, low, high) -> None:
+    """The paper's value (diamond) or range (bar) at height(s) ``y`` on ``ax``."""
+    ax.scatter(value, y, marker="D", s=28, color=PAPER_COLOR, zorder=4)
+    ranged = ~(pd.isna(low) | pd.isna(high))
+    ax.hlines(y[ranged], low[ranged], high[ranged], color=PAPER_COLOR, lw=4, alpha=0.35,
+              zorder=2)
+
+
+def draw_forest(rows: pd.DataFrame, data: FigureInputs, path: Path) -> None:
+    """One panel per (claim family, unit), one line per contrast: our effect and cluster
+    interval (filled: Holm p < alpha; open: not; square: descriptive), the paper's value
+    (red diamond) or range (red bar) on the same axis."""
+    panels = list(rows.groupby(["family", "unit"], sort=False))
+    heights = [max(len(g), 1) * 0.24 + 0.7 for _, g in panels]
+    fig = Figure(figsize=(9.0, sum(heights) + 0.3), layout="constrained")
+    axes = fig.subplots(len(panels), 1, squeeze=False,
+                        gridspec_kw={"height_ratios": heights})[:, 0]
+    for ax, ((family, unit), g) in zip(axes, panels, strict=True):
+        y = np.arange(len(g))[::-1].astype(float)
+        confirmatory = (g["status"] == "confirmatory").to_numpy()
+        ax.hlines(y, g["ci_low"], g["ci_high"], color=OURS_COLOR, lw=1.5)
+        for mask, marker in ((confirmatory, "o"), (~confirmatory, "s")):
+            filled = mask & g["significant"].to_numpy()
+            hollow = mask & ~g["significant"].to_numpy()
+            ax.scatter(g["effect"][filled], y[filled], marker=marker, color=OURS_COLOR,
+                       zorder=3, s=22)
+            ax.scatter(g["effect"][hollow], y[hollow], marker=marker, facecolor="white",
+                       edgecolor=OURS_COLOR, zorder=3, s=22)
+        _paper_marks(ax, y, g["paper_value"].to_numpy(float), g["paper_low"].to_numpy(float),
+                     g["paper_high"].to_numpy(float))
+        ax.axvline(0.0, color="k", lw=0.6)
+        ax.set_yticks(y, g["id"], fontsize=6)
+        ax.set_ylim(-0.7, len(g) - 0.3)
+        ax.set_xlabel(f"effect, arm A - arm B ({unit or 'endpoint units'})", fontsize=7)
+        ax.set_title(f"{family} ({unit or 'endpoint units'})", fontsize=8, loc="left")
+        ax.tick_params(axis="x", labelsize=7)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=110, metadata={"Software": None})
+
+
 def prepare_outcomes(data: FigureInputs):
     frame = figure_data.outcome_rates(data.effects) if not data.effects.empty else None
     return frame if frame is not None and not frame.empty else None
 
 
 def draw_outcomes(frame: pd.DataFrame, data: FigureInputs, path: Path) -> None:
+    """Per binary two-arm contrast: our k/n per arm with its Wilson 95 % interval, and the
+    paper's k/n of the arm beside it (red diamond) where the paper states one."""
     groups = list(frame.groupby("contrast", sort=False))
     fig, axes = _grid(len(groups))
     for ax, (contrast, g) in zip(axes, groups, strict=True):
-        x = range(len(g))
+        x = np.arange(len(g), dtype=float)
         err = [g["rate"] - g["wilson_low"], g["wilson_high"] - g["rate"]]
-        ax.bar(x, g["rate"], color="#9bb8d3", edgecolor="k")
+        ax.bar(x, g["rate"], color="#9bb8d3", edgecolor="k", width=0.6, label="ours")
         ax.errorbar(x, g["rate"], yerr=err, fmt="none", ecolor="k", capsize=5)
         for xi, (k, n) in zip(x, zip(g["k"], g["n"], strict=True), strict=True):
-            ax.text(xi, 1.04, f"{k}/{n}", ha="center")
+            ax.text(xi, 1.04, f"{k}/{n}", ha="center", fontsize=8)
+        stated = g["paper_n"].notna().to_numpy()
+        if stated.any():
+            paper = (g["paper_k"] / g["paper_n"]).to_numpy(float)
+            ax.scatter(x[stated] + 0.38, paper[stated], marker="D", color=PAPER_COLOR,
+                       zorder=4, label="paper")
+            for xi, k, n in zip(x[stated], g["paper_k"][stated], g["paper_n"][stated],
+                                strict=True):
+                ax.text(xi + 0.38, 1.1, f"{int(k)}/{int(n)}", ha="center", fontsize=7,
+                        color=PAPER_COLOR)
+            ax.legend(fontsize=6, loc="center", framealpha=0.9)
         ax.set_xticks(list(x), g["arm"])
-        ax.set_ylim(0, 1.15)
+        ax.set_ylim(-0.06, 1.18)
         ax.set_ylabel(f"{g['endpoint'].iloc[0]} rate")
         ax.set_title(f"{contrast}\n{g['study'].iloc[0]} / {g['condition'].iloc[0]}",
                      fontsize=8)
@@ -102,20 +165,32 @@ def ladder_draw(xlabel: str, mark_v_star: bool) -> Callable[[Any, FigureInputs, 
         panels = list(points.groupby("endpoint", sort=False))
         fig, axes = _grid(len(panels), width=5.0)
         for ax, (endpoint, p) in zip(axes, panels, strict=True):
+            factor, unit = display_scale(endpoint, bool(p["binary"].iloc[0]))
             for name, s in p.groupby("series", sort=False):
-                err = [s["effect"] - s["ci_low"], s["ci_high"] - s["effect"]]
-                line = ax.errorbar(s["x"], s["effect"], yerr=err, marker="o", capsize=4,
+                effect = s["effect"] * factor
+                err = [effect - s["ci_low"] * factor, s["ci_high"] * factor - effect]
+                line = ax.errorbar(s["x"], effect, yerr=err, marker="o", capsize=4,
                                    label=name)
                 open_ = s["p_holm"].fillna(1.0) >= alpha
-                ax.scatter(s["x"][open_], s["effect"][open_], facecolor="white", zorder=3,
+                ax.scatter(s["x"][open_], effect[open_], facecolor="white", zorder=3,
                            edgecolor=line.lines[0].get_color())
+                stated = [paper_values.paper_effect(c) for c in s["id"]]
+                for x, value in zip(s["x"], stated, strict=True):
+                    if value is None or value.unit != paper_values.display_unit(endpoint):
+                        continue
+                    if value.value is not None:
+                        ax.scatter([x + 0.12], [value.value], marker="D", color=PAPER_COLOR,
+                                   zorder=4)
+                    elif value.low is not None and value.high is not None:
+                        ax.vlines([x + 0.12], value.low, value.high, color=PAPER_COLOR,
+                                  lw=4, alpha=0.35)
                 if mark_v_star:
                     for r, a in set(zip(s["lip_radius_m"], s["angle_deg"], strict=True)):
                         g = data.protocol.endpoints["g_mps2"]
                         ax.axvline(figure_data.v_star(r, a, g), ls="--", color="grey")
             ax.axhline(0.0, color="k", lw=0.5)
             ax.set_xlabel(xlabel)
-            ax.set_ylabel(f"effect A-B, {endpoint}")
+            ax.set_ylabel(f"effect A-B, {endpoint} ({unit or 'endpoint units'})", fontsize=8)
             ax.legend(fontsize=6)
         _save(fig, path)
 
@@ -205,27 +280,40 @@ def draw_boundary(scans: dict[str, pd.DataFrame], data: FigureInputs, path: Path
     _save(fig, path)
 
 
+FOREST = FigureSpec(
+    "forest", "Figs. 3-6 and Sec. V", "a confirmatory or descriptive contrast with an effect",
+    "Every confirmatory (circles) and descriptive (squares) effect, arm A - arm B, with its "
+    "two-level cluster-bootstrap 95 % interval, one panel per claim family and unit; angles "
+    "in degrees, binary endpoints as differences of proportions; filled: Holm p < alpha. "
+    "Red: the paper's stated value (diamond) or range (bar) of the same contrast, where it "
+    "states one.", prepare_forest, draw_forest)
+"""The report's figure at a glance (drawn at the top, not in the figures section)."""
+
 FIGURES = (
+    FOREST,
     FigureSpec("outcome_rates", "Fig. 5",
                "a two-arm contrast on a binary endpoint (first-contact or post-touchdown "
                "success)",
                "Success rate k/n per arm of every binary two-arm contrast, with Wilson 95 % "
-               "intervals (effects rows).", prepare_outcomes, draw_outcomes),
+               "intervals (effects rows); red diamonds: the paper's k/n of the arm where it "
+               "states one.", prepare_outcomes, draw_outcomes),
     FigureSpec("speed_ladder", "Fig. 4",
                "one contrast at >= 2 entry speeds on the same tabletop ramp",
                "Session-equal effect (arm A - arm B) per entry speed with the cluster-"
-               "bootstrap 95 % interval; open markers: Holm p >= alpha.",
+               "bootstrap 95 % interval; open markers: Holm p >= alpha; red: the paper's value "
+               "(diamond) or range (bar).",
                ladder_prepare("speed"), ladder_draw("entry speed (m/s)", False)),
     FigureSpec("cross_geometry", "Fig. 3",
                "one contrast at >= 2 tabletop ramp angles at the same entry speed",
                "Session-equal effect (arm A - arm B) per ramp angle with the cluster-"
-               "bootstrap 95 % interval; open markers: Holm p >= alpha.",
+               "bootstrap 95 % interval; open markers: Holm p >= alpha; red: the paper's value "
+               "(diamond) or range (bar).",
                ladder_prepare("geometry"), ladder_draw("ramp angle (deg)", False)),
     FigureSpec("mechanism_ladder", "Fig. 6(a)",
                "one contrast at >= 2 entry speeds on the same convex-lip kicker",
                "Session-equal effect (arm A - arm B) per entry speed on a kicker with the "
                "cluster-bootstrap 95 % interval; dashed: v* = sqrt(g R cos alpha); open "
-               "markers: Holm p >= alpha.",
+               "markers: Holm p >= alpha; red: the paper's value (diamond) or range (bar).",
                ladder_prepare("mechanism"), ladder_draw("entry speed (m/s)", True)),
     FigureSpec("stroke_traces", "Fig. 6(b)",
                "a jump study with a ground-preset arm and a pair in which every run lifted "
@@ -240,3 +328,6 @@ FIGURES = (
                "if no boundary was found in the scanned envelope).",
                prepare_boundary, draw_boundary),
 )
+"""Every figure of the report, the forest plot first."""
+SECTION_FIGURES = tuple(f for f in FIGURES if f is not FOREST)
+"""The figures of the report's figures section (all but the forest plot)."""

@@ -36,8 +36,14 @@ import pandas as pd
 from pipeline import protocol as protocol_loader
 from pipeline.audits import branch_fidelity
 from pipeline.protocol.errors import ProtocolError
-from pipeline.report.render.document import cell
-from pipeline.report.sections.contrasts import arm_counts, contrast_text
+from pipeline.report.render.document import Badge, Link, cell
+from pipeline.report.sections.contrasts import (
+    NOT_RUN_NOTE,
+    arm_counts,
+    contrast_text,
+    display_scale,
+    effect_text,
+)
 from pipeline.report.sections.execution import ours as execution_ours
 
 PAPER_FILE = "paper.yaml"
@@ -47,8 +53,6 @@ AT_PAPER = "reproduced at the paper's condition"
 AT_LOCATED = "reproduced at the located condition"
 AT_BOTH = "reproduced at the paper's and the located condition"
 VERDICTS = (REPRODUCED, AT_PAPER, AT_LOCATED, AT_BOTH, NOT_REPRODUCED, DESCRIPTIVE, NOT_RUN)
-NOT_RUN_NOTE = "not run: "
-"""Prefix of the ``note`` of a contrast without data by design (``analysis.contrasts``)."""
 
 
 def paper_claims(protocol) -> list[dict]:
@@ -125,17 +129,6 @@ def verdict(rows: pd.DataFrame, expected_sign: int | None = None) -> str:
     return REPRODUCED if ok else NOT_REPRODUCED
 
 
-def _scaled(endpoint: str) -> tuple[float, str]:
-    """Display factor and unit of an endpoint (radians shown in degrees)."""
-    if endpoint.endswith("_radps"):
-        return 180.0 / math.pi, " deg/s"
-    if endpoint.endswith("_rad"):
-        return 180.0 / math.pi, " deg"
-    if endpoint.endswith("_g"):
-        return 1.0, " g"
-    return 1.0, ""
-
-
 def relative_text(r: dict) -> str:
     """The effect of a two-arm row relative to the arm-B (reference) mean, in percent:
     100 θ̂ / ȳ_B with the cluster interval scaled by the same ȳ_B (``mean_b``, the mean over
@@ -157,7 +150,8 @@ def describe_row(r: dict, relative: bool = False) -> str:
     run."""
     if str(r.get("note") or "").startswith(NOT_RUN_NOTE):
         return f"{r['id']} ({r['status']}): {r['note']}"
-    factor, unit = _scaled(r["endpoint"])
+    factor, unit = display_scale(r["endpoint"])
+    unit = f" {unit}" if unit else ""
     counts = arm_counts(r)
     counts = f"{counts}; " if counts else ""
     effect = (f"effect {r['effect'] * factor:+.3g}{unit} [{r['ci_low'] * factor:+.3g}, "
@@ -254,3 +248,60 @@ def claims_table(protocol, effects: pd.DataFrame, runs: dict[str, pd.DataFrame],
                      "contrasts": ", ".join(listed) or "none",
                      "ours": ours or "", "verdict": result})
     return pd.DataFrame(rows)
+
+
+VERDICT_TONES = {REPRODUCED: "pass", AT_PAPER: "pass", AT_LOCATED: "pass", AT_BOTH: "pass",
+                 NOT_REPRODUCED: "fail", DESCRIPTIVE: "info", NOT_RUN: "none"}
+"""The badge tone of each verdict."""
+VERDICT_GROUPS = (("reproduced", "pass"), ("not reproduced", "fail"),
+                  ("descriptive", "info"), ("not run", "none"))
+"""The verdict counts of the report's first screen: every "reproduced ..." verdict counts
+as reproduced."""
+
+
+def claim_anchor(claim_id: str) -> str:
+    """The anchor of a claim's detail section."""
+    return f"claim-{claim_id}"
+
+
+def verdict_badge(verdict_text: str) -> Badge:
+    return Badge(verdict_text, VERDICT_TONES[verdict_text])
+
+
+def verdict_counts(table: pd.DataFrame) -> dict[str, int]:
+    """How many claims of ``claims_table`` have each verdict group (``VERDICT_GROUPS``)."""
+    tones = table["verdict"].map(VERDICT_TONES)
+    return {name: int((tones == tone).sum()) for name, tone in VERDICT_GROUPS}
+
+
+def short_ours(claim_row: dict, effects: pd.DataFrame) -> str:
+    """Our headline number of a claim for the first screen: its first confirmatory
+    contrast (else its first contrast that ran) as effect [cluster CI] in display units
+    with k/n, and how many more contrasts the claim has; a summary claim's first clause."""
+    ids = [c for c in claim_row["contrasts"].split(", ") if c != "none"]
+    rows = _ran(_rows_of(effects, ids)) if ids else effects.iloc[0:0]
+    if rows.empty:
+        text = claim_row["ours"]
+        return text.split("; ")[0] + (" …" if "; " in text else "")
+    ordered = sorted(rows.to_dict("records"), key=lambda r: r["status"] != "confirmatory")
+    first = ordered[0]
+    counts = arm_counts(first)
+    more = f" (+{len(ordered) - 1} more)" if len(ordered) > 1 else ""
+    return f"{first['id']}: {effect_text(first)}{'; ' + counts if counts else ''}{more}"
+
+
+def first_screen_view(table: pd.DataFrame, effects: pd.DataFrame) -> pd.DataFrame:
+    """The claims table of the report's first screen: the claim (a link to its detail
+    section), the paper's section and number, ours in short, the verdict as a badge."""
+    rows = []
+    for r in table.to_dict("records"):
+        rows.append({"claim": Link(r["claim"], f"#{claim_anchor(r['claim'])}"),
+                     "section": r["section"], "paper": r["paper"],
+                     "ours": short_ours(r, effects), "verdict": verdict_badge(r["verdict"])})
+    return pd.DataFrame(rows, columns=["claim", "section", "paper", "ours", "verdict"])
+
+
+def claim_effects(claim_row: dict, effects: pd.DataFrame) -> pd.DataFrame:
+    """The effects rows of a claim's listed contrasts present in the profile."""
+    ids = [c for c in claim_row["contrasts"].split(", ") if c != "none"]
+    return _rows_of(effects, ids) if ids else effects.iloc[0:0]

@@ -12,12 +12,91 @@ and ``claim_passes``. Every value is a column of an effects Parquet row
 (``analysis.contrasts.contrast_table``, ``cross_study_table``).
 """
 
+import math
+
 import pandas as pd
 
-from pipeline.report.render.document import cell
+from pipeline.report.render.document import Badge, cell
 
 GATES = ("gate_speed_match", "gate_timebase", "gate_loso", "gate_complete_window",
          "gate_hard_limit_125_7", "gate_hard_limit_200", "gate_hard_limit_221_2")
+GATE_MEANING = {
+    "gate_speed_match": "the session-equal mean entry-speed difference of the arms exceeds "
+                        "the matching tolerance",
+    "gate_timebase": "a run of the contrast failed the ballistic time-base check",
+    "gate_loso": "the effect is zero, or leaving one session out makes it zero or flips its "
+                 "sign",
+    "gate_complete_window": "an analysed run is incomplete or lacks its endpoint window",
+    "gate_hard_limit_125_7": "an analysed run had a wheel beyond 125.7 rad/s",
+    "gate_hard_limit_200": "an analysed run had a wheel beyond the 200 rad/s guard",
+    "gate_hard_limit_221_2": "an analysed run had a wheel beyond the 221.2 rad/s hard limit",
+}
+"""What a failed gate means (docs/statistics.md, gates; LOSO §4): its badge's tooltip."""
+NOT_RUN_NOTE = "not run: "
+"""Prefix of the ``note`` of a contrast without data by design (``analysis.contrasts``)."""
+
+
+def not_run(r: dict) -> bool:
+    """Whether row ``r`` is a contrast without data by design (a located condition whose
+    stage 1 found no point)."""
+    return str(r.get("note") or "").startswith(NOT_RUN_NOTE)
+PROPORTION = "proportion"
+"""The display unit of an effect on a binary endpoint: a difference of proportions."""
+
+
+def display_scale(endpoint: str, binary: bool = False) -> tuple[float, str]:
+    """Display factor and unit of an endpoint's effect: radians in degrees (rates in
+    deg/s), a binary endpoint's effect as a difference of proportions, g as g, else the
+    endpoint's own unit (none shown)."""
+    if binary:
+        return 1.0, PROPORTION
+    if endpoint.endswith("_radps"):
+        return 180.0 / math.pi, "deg/s"
+    if endpoint.endswith("_rad"):
+        return 180.0 / math.pi, "deg"
+    if endpoint.endswith("_g"):
+        return 1.0, "g"
+    if endpoint.endswith("_s"):
+        return 1.0, "s"
+    return 1.0, ""
+
+
+def scaled(r: dict, key: str) -> float:
+    """Column ``key`` of effects row ``r`` in display units (``display_scale``)."""
+    value = r.get(key)
+    if value is None or pd.isna(value):
+        return math.nan
+    return float(value) * display_scale(r["endpoint"], bool(r["binary"]))[0]
+
+
+def failed_gates(r: dict) -> list[str]:
+    """The gates of row ``r`` that were applied and failed."""
+    return [g for g in GATES if r.get(g) is not None and not pd.isna(r.get(g))
+            and not bool(r.get(g))]
+
+
+def gate_badge(r: dict) -> Badge:
+    """The gates of a row as one badge: pass, fail (its tooltip names every failed gate
+    and what it means) or n/a."""
+    if not_run(r):
+        return Badge("not run", "none")
+    if r.get("gates_pass") is None or pd.isna(r.get("gates_pass")):
+        return Badge("n/a", "none")
+    if bool(r["gates_pass"]):
+        return Badge("pass", "pass")
+    failed = failed_gates(r)
+    note = "; ".join(f"{g.removeprefix('gate_')}: {GATE_MEANING[g]}" for g in failed)
+    return Badge("fail", "fail", note or "a gate failed")
+
+
+def claim_badge(r: dict) -> Badge:
+    """``claim_passes`` of a row as a badge (descriptive rows: n/a)."""
+    value = r.get("claim_passes")
+    if not_run(r):
+        return Badge("not run", "none")
+    if value is None or value is pd.NA or (isinstance(value, float) and pd.isna(value)):
+        return Badge("n/a", "none")
+    return Badge("pass", "pass") if bool(value) else Badge("fail", "fail")
 
 
 def flag(value) -> str:
@@ -89,12 +168,46 @@ def arm_counts(r: dict) -> str:
                      for arm, k in zip(r["arms"], r["k_by_arm"], strict=True))
 
 
+def effect_text(r: dict) -> str:
+    """The effect and its cluster interval in display units, e.g. ``+3.1 deg [+2.4,
+    +3.9]``, a binary endpoint's as a difference of proportions, ``+0.42 Δp [+0.13,
+    +0.71]``; empty without an effect."""
+    effect = scaled(r, "effect")
+    if math.isnan(effect):
+        return ""
+    binary = bool(r["binary"])
+    unit = "Δp" if binary else display_scale(r["endpoint"])[1]
+    form = "+.2f" if binary else "+.3g"
+    low, high = scaled(r, "ci_low"), scaled(r, "ci_high")
+    ci = "" if math.isnan(low) or math.isnan(high) else f" [{low:{form}}, {high:{form}}]"
+    return f"{effect:{form}}{' ' + unit if unit else ''}{ci}"
+
+
+def compact_rows(effects: pd.DataFrame) -> pd.DataFrame:
+    """The columns of a contrast a reader needs (a claim family's section): id, status,
+    condition, contrast, endpoint, effect [cluster CI] in display units, k/n, sessions,
+    raw and Holm p, gates and claim as badges (a failed gate named in its tooltip)."""
+    rows = []
+    for r in effects.to_dict("records"):
+        rows.append({
+            "id": r["id"], "status": r["status"], "condition": condition_text(r),
+            "contrast": contrast_text(r), "endpoint": r["endpoint"],
+            "effect [cluster CI]": effect_text(r) or r.get("note") or "",
+            "k/n": arm_counts(r), "S": r["n_sessions"], "p raw": r["p_raw"],
+            "p Holm": r["p_holm"], "gates": gate_badge(r), "claim": claim_badge(r),
+        })
+    return pd.DataFrame(rows, columns=["id", "status", "condition", "contrast", "endpoint",
+                                       "effect [cluster CI]", "k/n", "S", "p raw", "p Holm",
+                                       "gates", "claim"])
+
+
 def contrast_rows(effects: pd.DataFrame) -> pd.DataFrame:
     """The report view of every effects row (profile order), one row per contrast.
 
     Wilson and mean columns are those of arm A and arm B of a two-arm contrast at one
     condition (empty for a ``weights`` contrast, whose k/n per arm is in the ``k/n``
-    column, and for a condition-weighted one, whose per-condition rows give them)."""
+    column, and for a condition-weighted one, whose per-condition rows give them). Means,
+    effects and intervals are in display units (``unit``: degrees for angle endpoints)."""
     rows = []
     for r in effects.to_dict("records"):
         rows.append({
@@ -104,9 +217,11 @@ def contrast_rows(effects: pd.DataFrame) -> pd.DataFrame:
             "k/n": arm_counts(r),
             "Wilson A": interval(r["wilson_a_low"], r["wilson_a_high"]),
             "Wilson B": interval(r["wilson_b_low"], r["wilson_b_high"]),
-            "mean A": r["mean_a"], "mean B": r["mean_b"],
+            "unit": display_scale(r["endpoint"], bool(r["binary"]))[1],
+            "mean A": scaled(r, "mean_a"), "mean B": scaled(r, "mean_b"),
             "S": r["n_sessions"], "pairs": r["n_pairs"],
-            "effect": r["effect"], "cluster CI": interval(r["ci_low"], r["ci_high"]),
+            "effect": scaled(r, "effect"),
+            "cluster CI": interval(scaled(r, "ci_low"), scaled(r, "ci_high")),
             "test": r["test"], "p raw": r["p_raw"], "p Holm": r["p_holm"],
             "LOSO": flag(r["loso"]),
             **{g.removeprefix("gate_"): flag(r.get(g)) for g in GATES},
