@@ -12,27 +12,26 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[2]
 
 
-def test_the_session_command_imports_neither_pandas_nor_scipy():
-    code = ("import sys, pipeline.__main__, pipeline.sessions.job, pipeline.sessions.spec; "
-            "print(sorted(m for m in ('pandas', 'scipy') if m in sys.modules))")
+def _printed(code: str) -> str:
+    """What ``code`` prints in a fresh interpreter started in the repository."""
     done = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True,
                           text=True, check=True)
-    assert done.stdout.strip() == "[]"
+    return done.stdout.strip()
+
+
+def test_the_session_command_imports_neither_pandas_nor_scipy():
+    assert _printed("import sys, pipeline.__main__, pipeline.sessions.job, "
+                    "pipeline.sessions.spec; "
+                    "print(sorted(m for m in ('pandas', 'scipy') if m in sys.modules))") == "[]"
 
 
 def test_the_session_command_does_not_import_jsonschema():
-    code = ("import sys, pipeline.__main__, pipeline.sessions.job, pipeline.protocol; "
-            "print('jsonschema' in sys.modules)")
-    done = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True,
-                          text=True, check=True)
-    assert done.stdout.strip() == "False"
+    assert _printed("import sys, pipeline.__main__, pipeline.sessions.job, pipeline.protocol; "
+                    "print('jsonschema' in sys.modules)") == "False"
 
 
 def test_the_effects_command_imports_scipy_stats_only_for_a_rank_test():
-    code = ("import sys, numpy as np, pipeline.tables.effects, analysis.stats; "
-            "before = 'scipy.stats' in sys.modules; "
-            "analysis.stats.wilcoxon_exact(np.array([1.0, 2.0, -0.5])); "
-            "print(before, 'scipy.stats' in sys.modules)")
-    done = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True,
-                          text=True, check=True)
-    assert done.stdout.strip() == "False True"
+    assert _printed("import sys, numpy as np, pipeline.tables.effects, analysis.stats; "
+                    "before = 'scipy.stats' in sys.modules; "
+                    "analysis.stats.wilcoxon_exact(np.array([1.0, 2.0, -0.5])); "
+                    "print(before, 'scipy.stats' in sys.modules)") == "False True"
