@@ -5,10 +5,11 @@ verified result set; the verdict counts; the paper-claims table (the paper's num
 the verdict as a badge, a link to the claim's section); the contents; the forest plot of
 every effect with the paper's value beside ours. Then one section per claim and per claim
 family, the study summaries (static authority, ablation, ballistic estimate, boundary
-location, selector decisions, execution, audits), the figures (paper Figs. 3-6 analogues,
-the paper's numbers drawn beside ours) and the replays. Last, an appendix: provenance,
+location, selector decisions, execution), the figures (paper Figs. 3-6 analogues, the
+paper's numbers drawn beside ours) and the replays. Last, an appendix: provenance,
 deviations (each reason's first sentence, the whole behind a disclosure), run counts,
-exclusions, the design check, every column of every contrast and the Parquet files read.
+exclusions, the selector perturbation and branch-fidelity audits, the design check, every
+column of every contrast and the Parquet files read.
 """
 
 from importlib import metadata
@@ -33,6 +34,7 @@ from pipeline.report.render.document import (
     Heading,
     Table,
     Text,
+    demoted,
     first_sentence,
     with_contents,
 )
@@ -267,7 +269,8 @@ def document(protocol, out: Path) -> list[Block]:
     Order: the answer first (headline, verdict counts, the claims table, contents, the
     forest plot), then one section per claim and per claim family, the study summaries,
     figures and replays, and an appendix with provenance, deviations, run counts,
-    exclusions, the design check, every column of every contrast and the sources."""
+    exclusions, the selector audits, the design check, every column of every contrast and
+    the sources."""
     claims.check_references(protocol)
     result = chain.verify(protocol)
     provenance.write_json(Path(out) / RECORDS, {"root_sha256": result.root_sha256,
@@ -328,8 +331,6 @@ def document(protocol, out: Path) -> list[Block]:
     gates = inputs.load_gates(protocol)
     blocks += execution_mod.section({s: studies[s].runs for s in gates}, gates, table)
     audits = inputs.load_perturbation(protocol)
-    blocks += perturbation_mod.section(audits, table)
-    blocks += branch_fidelity_mod.section(fidelity, table)
     blocks += figure_blocks(data, figures_dir, figures.SECTION_FIGURES)
     blocks += replay_blocks(protocol, figures_dir, FIGURES.as_posix())
 
@@ -350,6 +351,8 @@ def document(protocol, out: Path) -> list[Block]:
                                 "n_timebase_excluded_pairs", "n_incomplete_window"]]
         blocks.append(table(per_contrast, "exclusions",
                             "Time-base exclusions and incomplete windows per contrast"))
+    blocks += demoted(perturbation_mod.section(audits, table))
+    blocks += demoted(branch_fidelity_mod.section(fidelity, table))
     blocks += [Heading(3, "Design check (minimum attainable p, Holm first step)", "design"),
                table(pd.DataFrame(design.design_rows(protocol)).drop(columns="index"),
                      "design", "Smallest attainable Holm-adjusted p per contrast")]

@@ -120,6 +120,11 @@ def with_contents(blocks: list[Block], levels: tuple[int, ...] = (2,)) -> list[B
     return [replace(b, entries=entries) if isinstance(b, Contents) else b for b in blocks]
 
 
+def demoted(blocks: list[Block], by: int = 1) -> list[Block]:
+    """``blocks`` with every heading ``by`` levels lower (a section moved under another)."""
+    return [replace(b, level=b.level + by) if isinstance(b, Heading) else b for b in blocks]
+
+
 def first_sentence(text: str) -> str:
     """The first sentence of ``text`` (up to the first '. ' or the end)."""
     text = " ".join(str(text).split())
