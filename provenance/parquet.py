@@ -13,6 +13,7 @@ naming the file: an edited, truncated or replaced record is not used silently.
 
 from __future__ import annotations
 
+import functools
 import json
 import math
 import os
@@ -144,6 +145,7 @@ class _PandasDeferred(types.ModuleType):
         raise ImportError("pandas is deferred in this process")
 
 
+@functools.cache
 def _pyarrow_without_pandas() -> None:
     """Keep pyarrow from importing pandas (0.6 s) in a process that has not imported it.
 
@@ -157,8 +159,9 @@ def _pyarrow_without_pandas() -> None:
     pandas' own NA scalar in a list is then not recognised.
 
     A no-op once pandas is imported, as in a session with selector runs (its tables are
-    DataFrames). tests/sim/test_cli.py checks a session process without pandas, tables
-    equal to the pandas-built ones, and pandas working afterwards.
+    DataFrames), and after its first call (cached: pyarrow keeps what it learnt).
+    tests/sim/test_cli.py checks a session process without pandas, tables equal to the
+    pandas-built ones, and pandas working afterwards.
     """
     if "pandas" in sys.modules:
         return

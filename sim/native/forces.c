@@ -796,8 +796,7 @@ PyMODINIT_FUNC PyInit_dart_s_forces(void) {
     Py_INCREF(&ForcesType);
     if (PyModule_AddObject(m, "Profile", (PyObject *)&ProfileType) < 0
         || PyModule_AddObject(m, "Forces", (PyObject *)&ForcesType) < 0
-        || PyModule_AddStringConstant(m, "SOURCE_SHA256", SOURCE_SHA256) < 0
-        || PyModule_AddIntConstant(m, "REACH_CANDIDATES", MAX_CANDIDATES) < 0) {
+        || PyModule_AddStringConstant(m, "SOURCE_SHA256", SOURCE_SHA256) < 0) {
         Py_DECREF(m);
         return NULL;
     }
