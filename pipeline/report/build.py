@@ -244,7 +244,7 @@ def family_blocks(protocol, effects: pd.DataFrame) -> list[Block]:
                                 "Every column of every contrast is in the appendix.")]
     for family_id, family in protocol.families.items():
         rows = effects[effects["family"] == family_id] if not effects.empty else effects
-        blocks += [Heading(3, f"{family_id}", f"family-{family_id}"),
+        blocks += [Heading(3, family_id, f"family-{family_id}"),
                    Text(first_sentence(family.description))]
         blocks.append(Table(contrasts.compact_rows(rows), wide=True) if len(rows)
                       else Text("No contrast of this family ran in this profile."))
@@ -256,7 +256,8 @@ def deviation_blocks(deviations: pd.DataFrame, table) -> list[Block]:
     full table in LaTeX."""
     if not len(deviations):
         return [Text("None: the protocol was frozen once and not changed.")]
-    table(deviations, "deviations", "re-freezes")   # the LaTeX table; shown as disclosures
+    table(deviations, "deviations", f"{len(deviations)} re-freeze(s) of the profile after its "
+          "preregistration")   # the LaTeX table; the report shows disclosures
     return [Disclosure(f"**Re-freeze {d['sequence']}** ({d['frozen_at_utc']}; "
                        f"{d['changed']}): {first_sentence(d['reason'])}", d["reason"])
             for d in deviations.to_dict("records")]

@@ -27,6 +27,17 @@ FOREST_COLUMNS = ["family", "id", "status", "unit", "effect", "ci_low", "ci_high
                   "significant", "paper_value", "paper_low", "paper_high"]
 
 
+def paper_in_unit(contrast: str, endpoint: str) -> tuple[float, float, float]:
+    """The paper's value, range low and range high of ``contrast`` in the display unit of
+    ``endpoint`` (``paper_values``); NaN where the paper states none, or states it in
+    another unit (a percent of the reference arm)."""
+    paper = paper_values.paper_effect(contrast)
+    if paper is None or paper.unit != paper_values.display_unit(endpoint):
+        return math.nan, math.nan, math.nan
+    return tuple(math.nan if v is None else float(v)
+                 for v in (paper.value, paper.low, paper.high))
+
+
 def forest_rows(effects: pd.DataFrame, alpha: float) -> pd.DataFrame:
     """One row per confirmatory or descriptive contrast with an effect, in profile order:
     family, id, status, display unit, effect and cluster interval in that unit,
@@ -38,11 +49,7 @@ def forest_rows(effects: pd.DataFrame, alpha: float) -> pd.DataFrame:
         if math.isnan(effect):
             continue
         unit = display_scale(r["endpoint"], bool(r["binary"]))[1]
-        paper = paper_values.paper_effect(r["id"])
-        same = paper is not None and paper.unit == paper_values.display_unit(r["endpoint"])
-        value = paper.value if same and paper.value is not None else math.nan
-        low = paper.low if same and paper.low is not None else math.nan
-        high = paper.high if same and paper.high is not None else math.nan
+        value, low, high = paper_in_unit(r["id"], r["endpoint"])
         p_holm = r.get("p_holm")
         rows.append({"family": r["family"], "id": r["id"], "status": r["status"],
                      "unit": unit, "effect": effect, "ci_low": scaled(r, "ci_low"),

@@ -20,7 +20,7 @@ from matplotlib.patches import Rectangle
 
 from analysis.endpoints import EndpointParams, find_events
 from pipeline import tables
-from pipeline.report import inputs, paper_values
+from pipeline.report import inputs
 from pipeline.report.render import figure_data
 from pipeline.report.sections.contrasts import display_scale
 
@@ -62,7 +62,8 @@ def _grid(n: int, width: float = 4.0, height: float = 3.2):
 
 
 def _save(fig, path: Path) -> None:
-    fig.tight_layout()
+    if fig.get_layout_engine() is None:     # a constrained figure lays itself out
+        fig.tight_layout()
     path.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(path, dpi=110, metadata={"Software": None})
 
@@ -110,8 +111,7 @@ def draw_forest(rows: pd.DataFrame, data: FigureInputs, path: Path) -> None:
         ax.set_xlabel(f"effect, arm A - arm B ({unit or 'endpoint units'})", fontsize=7)
         ax.set_title(f"{family} ({unit or 'endpoint units'})", fontsize=8, loc="left")
         ax.tick_params(axis="x", labelsize=7)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=110, metadata={"Software": None})
+    _save(fig, path)
 
 
 def prepare_outcomes(data: FigureInputs):
@@ -174,16 +174,10 @@ def ladder_draw(xlabel: str, mark_v_star: bool) -> Callable[[Any, FigureInputs, 
                 open_ = s["p_holm"].fillna(1.0) >= alpha
                 ax.scatter(s["x"][open_], effect[open_], facecolor="white", zorder=3,
                            edgecolor=line.lines[0].get_color())
-                stated = [paper_values.paper_effect(c) for c in s["id"]]
-                for x, value in zip(s["x"], stated, strict=True):
-                    if value is None or value.unit != paper_values.display_unit(endpoint):
-                        continue
-                    if value.value is not None:
-                        ax.scatter([x + 0.12], [value.value], marker="D", color=PAPER_COLOR,
-                                   zorder=4)
-                    elif value.low is not None and value.high is not None:
-                        ax.vlines([x + 0.12], value.low, value.high, color=PAPER_COLOR,
-                                  lw=4, alpha=0.35)
+                for x, contrast in zip(s["x"], s["id"], strict=True):
+                    value, low, high = figure_data.paper_in_unit(contrast, endpoint)
+                    ax.scatter([x + 0.12], [value], marker="D", color=PAPER_COLOR, zorder=4)
+                    ax.vlines([x + 0.12], low, high, color=PAPER_COLOR, lw=4, alpha=0.35)
                 if mark_v_star:
                     for r, a in set(zip(s["lip_radius_m"], s["angle_deg"], strict=True)):
                         g = data.protocol.endpoints["g_mps2"]

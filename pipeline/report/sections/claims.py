@@ -43,6 +43,7 @@ from pipeline.report.sections.contrasts import (
     contrast_text,
     display_scale,
     effect_text,
+    not_run,
 )
 from pipeline.report.sections.execution import ours as execution_ours
 
@@ -148,7 +149,7 @@ def describe_row(r: dict, relative: bool = False) -> str:
     """Our numbers of one effects row: the contrast, k/n per arm, effect [cluster CI]
     (with ``relative``, also :func:`relative_text`), Holm p, result; or why it did not
     run."""
-    if str(r.get("note") or "").startswith(NOT_RUN_NOTE):
+    if not_run(r):
         return f"{r['id']} ({r['status']}): {r['note']}"
     factor, unit = display_scale(r["endpoint"])
     unit = f" {unit}" if unit else ""
@@ -278,8 +279,7 @@ def short_ours(claim_row: dict, effects: pd.DataFrame) -> str:
     """Our headline number of a claim for the first screen: its first confirmatory
     contrast (else its first contrast that ran) as effect [cluster CI] in display units
     with k/n, and how many more contrasts the claim has; a summary claim's first clause."""
-    ids = [c for c in claim_row["contrasts"].split(", ") if c != "none"]
-    rows = _ran(_rows_of(effects, ids)) if ids else effects.iloc[0:0]
+    rows = _ran(claim_effects(claim_row, effects))
     if rows.empty:
         text = claim_row["ours"]
         return text.split("; ")[0] + (" …" if "; " in text else "")

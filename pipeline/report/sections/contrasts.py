@@ -69,34 +69,31 @@ def scaled(r: dict, key: str) -> float:
     return float(value) * display_scale(r["endpoint"], bool(r["binary"]))[0]
 
 
+FLAG_TONES = {"pass": "pass", "fail": "fail", "n/a": "none"}
+"""The badge tone of each ``flag`` text."""
+
+
 def failed_gates(r: dict) -> list[str]:
     """The gates of row ``r`` that were applied and failed."""
-    return [g for g in GATES if r.get(g) is not None and not pd.isna(r.get(g))
-            and not bool(r.get(g))]
+    return [g for g in GATES if flag(r.get(g)) == "fail"]
 
 
 def gate_badge(r: dict) -> Badge:
     """The gates of a row as one badge: pass, fail (its tooltip names every failed gate
-    and what it means) or n/a."""
+    and what it means), n/a, or not run."""
     if not_run(r):
         return Badge("not run", "none")
-    if r.get("gates_pass") is None or pd.isna(r.get("gates_pass")):
-        return Badge("n/a", "none")
-    if bool(r["gates_pass"]):
-        return Badge("pass", "pass")
-    failed = failed_gates(r)
-    note = "; ".join(f"{g.removeprefix('gate_')}: {GATE_MEANING[g]}" for g in failed)
-    return Badge("fail", "fail", note or "a gate failed")
+    text = flag(r.get("gates_pass"))
+    note = "; ".join(f"{g.removeprefix('gate_')}: {GATE_MEANING[g]}" for g in failed_gates(r))
+    return Badge(text, FLAG_TONES[text], (note or "a gate failed") if text == "fail" else "")
 
 
 def claim_badge(r: dict) -> Badge:
-    """``claim_passes`` of a row as a badge (descriptive rows: n/a)."""
-    value = r.get("claim_passes")
+    """``claim_passes`` of a row as a badge (descriptive rows: n/a; not run)."""
     if not_run(r):
         return Badge("not run", "none")
-    if value is None or value is pd.NA or (isinstance(value, float) and pd.isna(value)):
-        return Badge("n/a", "none")
-    return Badge("pass", "pass") if bool(value) else Badge("fail", "fail")
+    text = flag(r.get("claim_passes"))
+    return Badge(text, FLAG_TONES[text])
 
 
 def flag(value) -> str:
