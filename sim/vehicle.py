@@ -37,6 +37,18 @@ CORNERS = ("fl", "fr", "rl", "rr")
 GRAVITY_MPS2 = 9.81
 VEHICLE_YAML = PROTOCOL_DIR / "vehicle.yaml"
 
+# Optional ``suspension`` keys with code defaults (absent from protocol/vehicle.yaml; a run
+# spec's ``vehicle:`` mapping may set them).  They are code defaults, not vehicle.yaml
+# entries, because an edit to a protocol file changes the protocol hash, which seeds every
+# run; each default is the force law without the option, so nominal records are unchanged.
+#   damper_rebound_ratio  r > 0: rebound : compression damping at the same mean rate,
+#                         c_compression = 2c/(1+r), c_rebound = 2rc/(1+r); real dampers
+#                         run about 2–3 : 1 (1 is a symmetric damper).
+#   stop_rebound_damping  in [0, 1]: the fraction of the bump-stop damping that acts while
+#                         the corner extends (q̇ > 0); 0 is a hydraulic bump stop, which
+#                         damps in compression only, 1 damps both ways.
+OPTIONAL_SUSPENSION = {"damper_rebound_ratio": 1.0, "stop_rebound_damping": 1.0}
+
 
 @functools.cache
 def _parsed_protocol_vehicle() -> dict:
@@ -172,6 +184,14 @@ class Vehicle:
     controller_defaults: dict
     physics: Physics
     tyre_reference_deflection: float   # δ_ref: nominal static tyre deflection (m; 0 if rigid)
+    damper_rebound_ratio: float = 1.0   # r: rebound : compression damping (OPTIONAL_SUSPENSION)
+    stop_rebound_damping: float = 1.0   # bump-stop damping fraction while extending
+
+    def damper_rates(self, damper_rate: float) -> tuple[float, float]:
+        """(c_compression, c_rebound) = (2c/(1+r), 2rc/(1+r)) of the damper rate c (the
+        mean is c; at r = 1 both are c exactly)."""
+        r = self.damper_rebound_ratio
+        return 2.0 * damper_rate / (1.0 + r), 2.0 * r * damper_rate / (1.0 + r)
 
     @property
     def total_mass(self) -> float:
@@ -219,11 +239,17 @@ class Vehicle:
 def load_vehicle(overrides: Mapping | None = None, mass_offset_kg: float = 0.0) -> Vehicle:
     """Vehicle from protocol/vehicle.yaml with ``overrides`` merged over it.
 
+    The ``OPTIONAL_SUSPENSION`` keys join ``suspension`` at their code defaults before the
+    merge, so ``overrides`` may set them although vehicle.yaml does not list them.
+
     ``mass_offset_kg`` is a session-level nuisance, drawn once per session (docs/protocol.md,
     seeds and nuisance): it is added to the chassis
     with its inertia scaled in proportion, like ``mass.scale`` (the ±20 % variant).
     """
-    n = merge_overrides(load_protocol_vehicle(), overrides or {}, "vehicle")
+    base = load_protocol_vehicle()
+    for key, value in OPTIONAL_SUSPENSION.items():
+        base["suspension"].setdefault(key, value)
+    n = merge_overrides(base, overrides or {}, "vehicle")
     m_ch0 = _number(n, "mass.chassis_kg", positive=True)
     m_hub = _number(n, "mass.hub_kg", positive=True)
     m_wheel = _number(n, "mass.wheel_kg", positive=True)
@@ -304,6 +330,8 @@ def load_vehicle(overrides: Mapping | None = None, mass_offset_kg: float = 0.0) 
         controller_defaults=dict(n["controller_defaults"]),
         physics=physics,
         tyre_reference_deflection=tyre_ref,
+        damper_rebound_ratio=_number(n, "suspension.damper_rebound_ratio", positive=True),
+        stop_rebound_damping=_number(n, "suspension.stop_rebound_damping", lo=0.0, hi=1.0),
     )
 
 

@@ -290,7 +290,8 @@ typedef struct {
     PyObject_HEAD
     Profile *profile;
     /* element and wheel (sim.world.World.step) */
-    double dt, du, k, c, q_free, bump_on, droop_on, c_stop, d_stop, rho_l0, m_r, p_prog;
+    double dt, du, k, c_comp, c_reb, q_free, bump_on, droop_on, c_stop, d_stop, d_stop_reb,
+        rho_l0, m_r, p_prog;
     int motor_on, drag_on, tyre_on, aero_on;
     double peak_torque, peak_power, coulomb, viscous, smoothing;
     /* tyre (sim.physics.tyre) */
@@ -328,9 +329,9 @@ static void Forces_dealloc(Forces *self) {
 
 static int Forces_init(Forces *self, PyObject *args, PyObject *kwds) {
     static char *kw[] = {
-        "profile", "dt", "slew_per_s", "spring_rate", "damper_rate", "free_extension",
-        "bump_on", "droop_on", "stop_coeff", "stop_damping_per_zone", "offset_scale",
-        "motion_ratio", "progressive_coeff",
+        "profile", "dt", "slew_per_s", "spring_rate", "damper_compression", "damper_rebound",
+        "free_extension", "bump_on", "droop_on", "stop_coeff", "stop_damping_per_zone",
+        "stop_rebound_damping_per_zone", "offset_scale", "motion_ratio", "progressive_coeff",
         "motor_on", "peak_torque", "peak_power",
         "drag_on", "coulomb", "viscous", "smoothing",
         "tyre_on", "tyre_k", "tyre_k2", "tyre_c", "tyre_k_long", "tyre_k_lat", "tyre_c_t",
@@ -339,14 +340,14 @@ static int Forces_init(Forces *self, PyObject *args, PyObject *kwds) {
     PyObject *profile;
     double slew;
     if (!PyArg_ParseTupleAndKeywords(
-            args, kwds, "O!$" "dddddddddddd" "pdd" "pddd" "pdddddddd" "pdddddd", kw, &ProfileType, &profile,
-            &self->dt, &slew, &self->k, &self->c, &self->q_free, &self->bump_on,
-            &self->droop_on, &self->c_stop, &self->d_stop, &self->rho_l0, &self->m_r,
-            &self->p_prog, &self->motor_on, &self->peak_torque, &self->peak_power,
-            &self->drag_on, &self->coulomb, &self->viscous, &self->smoothing, &self->tyre_on,
-            &self->tk, &self->tk2, &self->tc, &self->t_long, &self->t_lat, &self->t_damp,
-            &self->r_free, &self->mu, &self->aero_on, &self->rho_air, &self->cdax,
-            &self->cday, &self->cdaz, &self->x_cp, &self->total_mass))
+            args, kwds, "O!$" "dddddddddddddd" "pdd" "pddd" "pdddddddd" "pdddddd", kw, &ProfileType, &profile,
+            &self->dt, &slew, &self->k, &self->c_comp, &self->c_reb, &self->q_free,
+            &self->bump_on, &self->droop_on, &self->c_stop, &self->d_stop, &self->d_stop_reb,
+            &self->rho_l0, &self->m_r, &self->p_prog, &self->motor_on, &self->peak_torque,
+            &self->peak_power, &self->drag_on, &self->coulomb, &self->viscous, &self->smoothing,
+            &self->tyre_on, &self->tk, &self->tk2, &self->tc, &self->t_long, &self->t_lat,
+            &self->t_damp, &self->r_free, &self->mu, &self->aero_on, &self->rho_air,
+            &self->cdax, &self->cday, &self->cdaz, &self->x_cp, &self->total_mass))
         return -1;
     Py_INCREF(profile);
     Py_XSETREF(self->profile, (Profile *)profile);
@@ -396,7 +397,10 @@ static double wheel_offset(const Forces *f, double u) {
 }
 
 /* The 8 joint efforts of one sub-step (4 elements, 4 wheels) from the joint states, the
- * elements first slewed toward u_cmd: sim.physics.forces.ForceLaws.joint_forces. */
+ * elements first slewed toward u_cmd: sim.physics.forces.ForceLaws.joint_forces.  Element:
+ * F = k (q_free + w(u) - q) - c qd + stop, c the rebound rate for qd > 0 and the
+ * compression rate otherwise; the bump stop's damping d_stop pen qd uses its rebound rate
+ * (d_stop times the stop_rebound_damping fraction) for qd > 0. */
 static PyObject *joint_forces(Forces *self, const double u_cmd[4], const double torque[4],
                               PyObject *states) {
     double q[4], qd[4], spin[4];
@@ -413,11 +417,14 @@ static PyObject *joint_forces(Forces *self, const double u_cmd[4], const double 
         if (e != 0.0) self->element[i] += e > du ? du : (e < -du ? -du : e);
     }
     for (int i = 0; i < 4; i++) {
+        int rebound = qd[i] > 0.0;
+        double c = rebound ? self->c_reb : self->c_comp;
         double f = self->k * (self->q_free + wheel_offset(self, self->element[i]) - q[i])
-                   - self->c * qd[i];
+                   - c * qd[i];
         if (q[i] < self->bump_on) {
             double pen = self->bump_on - q[i];
-            f += self->c_stop * pen * pen - self->d_stop * pen * qd[i];
+            double d = rebound ? self->d_stop_reb : self->d_stop;
+            f += self->c_stop * pen * pen - d * pen * qd[i];
         } else if (q[i] > self->droop_on) {
             double pen = q[i] - self->droop_on;
             f -= self->c_stop * pen * pen;

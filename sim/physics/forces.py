@@ -5,10 +5,12 @@ kernel ``sim/native/forces.c`` (docs/platform.md, compiled force kernel).
 bristles, the aerodynamic impulse); its ``step`` runs the 1 ms sub-steps of one control
 step, turning PyBullet's joint, link and base states into the efforts it applies:
 
-- element force per corner (N, + extends): F = k (q_free + w(u) − q) − c q̇ + stop(q),
-  w(u) the element's wheel-side offset (``sim.vehicle.Vehicle.wheel_offset``), stop(q) =
-  c_stop · pen² over the last ``stop_zone`` of travel at either end, the bump stop also
-  damped, − d_stop (pen / zone) q̇;
+- element force per corner (N, + extends): F = k (q_free + w(u) − q) − c± q̇ + stop(q),
+  w(u) the element's wheel-side offset (``sim.vehicle.Vehicle.wheel_offset``), c± the
+  damper rate in rebound (q̇ > 0: c₊ = 2rc/(1+r)) or compression (c₋ = 2c/(1+r)), r the
+  ``damper_rebound_ratio``; stop(q) = c_stop · pen² over the last ``stop_zone`` of travel at
+  either end, the bump stop also damped, − d_stop (pen / zone) q̇, times the
+  ``stop_rebound_damping`` fraction while the corner extends (q̇ > 0);
 - wheel torque: the command clipped to the motor envelope (``sim.physics.motor``) plus the
   spin-down drag (``sim.physics.wheel_drag``);
 - tyre force on each wheel at its contact point (``sim.physics.tyre``);
@@ -41,9 +43,11 @@ class ForceLaws:
         v = vehicle
         self.vehicle, self.terrain, self.dt = v, terrain, dt
         self.du = v.slew_per_s * dt
-        self.k, self.c, self.q_free = v.spring_rate, damper_rate, v.free_extension
+        self.k, self.q_free = v.spring_rate, v.free_extension
+        self.c_compression, self.c_rebound = v.damper_rates(damper_rate)
         self.bump_on, self.droop_on = v.travel_bump + v.stop_zone, v.travel_droop - v.stop_zone
         self.c_stop, self.d_stop = v.stop_coeff, v.stop_damping / v.stop_zone
+        self.d_stop_rebound = self.d_stop * v.stop_rebound_damping
         self.mu, self.total_mass = mu, total_mass
         self.r_free = v.wheel_radius + v.tyre_reference_deflection
         self.element_u = [0.0, 0.0, 0.0, 0.0]
@@ -108,10 +112,13 @@ class ForceLaws:
         forces = []
         for i in range(4):
             q, qd = joint_states[i][0], joint_states[i][1]
-            f = self.k * (self.q_free + v.wheel_offset(element[i]) - q) - self.c * qd
+            rebound = qd > 0.0
+            c = self.c_rebound if rebound else self.c_compression
+            f = self.k * (self.q_free + v.wheel_offset(element[i]) - q) - c * qd
             if q < self.bump_on:
                 pen = self.bump_on - q
-                f += self.c_stop * pen * pen - self.d_stop * pen * qd
+                d = self.d_stop_rebound if rebound else self.d_stop
+                f += self.c_stop * pen * pen - d * pen * qd
             elif q > self.droop_on:
                 pen = q - self.droop_on
                 f -= self.c_stop * pen * pen
@@ -189,11 +196,15 @@ def compiled(vehicle: Vehicle, terrain: Terrain, dt: float, damper_rate: float, 
              total_mass: float):
     """The compiled ``Forces`` of ``sim.native`` with the parameters ``ForceLaws`` takes."""
     v, ph = vehicle, vehicle.physics
+    c_compression, c_rebound = v.damper_rates(damper_rate)
+    d_stop = v.stop_damping / v.stop_zone
     return load_native().Forces(
         terrain.search, dt=dt, slew_per_s=v.slew_per_s, spring_rate=v.spring_rate,
-        damper_rate=damper_rate, free_extension=v.free_extension,
+        damper_compression=c_compression, damper_rebound=c_rebound,
+        free_extension=v.free_extension,
         bump_on=v.travel_bump + v.stop_zone, droop_on=v.travel_droop - v.stop_zone,
-        stop_coeff=v.stop_coeff, stop_damping_per_zone=v.stop_damping / v.stop_zone,
+        stop_coeff=v.stop_coeff, stop_damping_per_zone=d_stop,
+        stop_rebound_damping_per_zone=d_stop * v.stop_rebound_damping,
         offset_scale=v.stroke_ratio * v.element_length, motion_ratio=v.motion_ratio,
         progressive_coeff=v.progressive_coeff,
         motor_on=ph.motor.enabled, peak_torque=ph.motor.peak_torque_nm,

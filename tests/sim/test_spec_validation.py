@@ -5,7 +5,9 @@ import re
 
 import pytest
 
+from sim.protocol_files import PROTOCOL_DIR, read_yaml
 from sim.spec import parse_run_spec
+from sim.vehicle import OPTIONAL_SUSPENSION, load_vehicle
 from tests.sim.conftest import flat_spec, jump_spec
 
 
@@ -42,6 +44,8 @@ CASES = [
     ("terrain.facet_deg", 1.0, "terrain.facet_deg"),
     ("vehicle.suspension.stroke_ratio", 0.5, "vehicle.suspension.stroke_ratio"),
     ("vehicle.suspension.spring_rate", 1.0, "vehicle.suspension.spring_rate"),
+    ("vehicle.suspension.damper_rebound_ratio", 0.0, "vehicle.suspension.damper_rebound_ratio"),
+    ("vehicle.suspension.stop_rebound_damping", 1.5, "vehicle.suspension.stop_rebound_damping"),
     ("nuisance.friction_scale", 0.0, "nuisance.friction_scale"),
     ("nuisance.wind", 1.0, "nuisance.wind"),
     ("physics_dt_s", 0.003, "physics_dt_s"),
@@ -55,6 +59,36 @@ CASES = [
 def test_bad_input_names_the_field(path, value, field):
     with pytest.raises(ValueError, match=re.escape(field)):
         parse_run_spec(_with(jump_spec(), path, value))
+
+
+@pytest.mark.parametrize(("key", "value", "rule"), [
+    ("damper_rebound_ratio", 0.0, "must be > 0"),
+    ("damper_rebound_ratio", -2.5, "must be > 0"),
+    ("damper_rebound_ratio", "2.5", "must be a finite number"),
+    ("stop_rebound_damping", -0.1, "must be >= 0"),
+    ("stop_rebound_damping", 1.1, "must be <= 1"),
+    ("stop_rebound_damping", True, "must be a finite number"),
+])
+def test_load_vehicle_refuses_a_bad_optional_suspension_value(key, value, rule):
+    with pytest.raises(ValueError, match=re.escape(f"vehicle.suspension.{key}: {rule}")):
+        load_vehicle({"suspension": {key: value}})
+
+
+def test_the_optional_suspension_keys_are_code_defaults():
+    """Absent from protocol/vehicle.yaml (whose hash seeds every run), default to today's
+    law (a symmetric damper, a bump stop damped both ways), and a run spec may set them."""
+    suspension = read_yaml(PROTOCOL_DIR / "vehicle.yaml")["suspension"]
+    assert not set(OPTIONAL_SUSPENSION) & set(suspension)
+    nominal = load_vehicle()
+    assert (nominal.damper_rebound_ratio, nominal.stop_rebound_damping) == (1.0, 1.0)
+    assert nominal.damper_rates(nominal.damper_rate) == (nominal.damper_rate,) * 2
+    assert nominal.damper_rates(0.9 * nominal.damper_rate) == (0.9 * nominal.damper_rate,) * 2
+    veh = parse_run_spec(jump_spec(vehicle={"suspension": {
+        "damper_rebound_ratio": 3, "stop_rebound_damping": 0}})).vehicle
+    assert (veh.damper_rebound_ratio, veh.stop_rebound_damping) == (3.0, 0.0)
+    compression, rebound = veh.damper_rates(2000.0)
+    assert (compression, rebound) == pytest.approx((1000.0, 3000.0))
+    assert (compression + rebound) / 2.0 == pytest.approx(2000.0)
 
 
 def test_kicker_needs_lip_geometry():

@@ -73,6 +73,19 @@ properties:
       stop_zone_m: {$ref: "#/$defs/pos"}
       stop_coeff_npm2: {$ref: "#/$defs/nonneg"}
       stop_damping_nspm: {$ref: "#/$defs/nonneg"}
+      stop_rebound_damping:
+        description: >
+          optional, default 1 (sim.vehicle.OPTIONAL_SUSPENSION): the fraction of the
+          bump-stop damping acting in rebound; 0 is a compression-only (hydraulic) stop
+        type: number
+        minimum: 0
+        maximum: 1
+      damper_rebound_ratio:
+        description: >
+          optional, default 1 (sim.vehicle.OPTIONAL_SUSPENSION): rebound:compression damping
+          ratio at the same mean rate
+        type: number
+        exclusiveMinimum: 0
       limit_force_n: {$ref: "#/$defs/pos"}
   drivetrain:
     type: object
