@@ -11,7 +11,7 @@ PROTOCOL ?= default
 PROTOCOL_DIR ?= protocol
 CORES  ?= 2
 
-.PHONY: run test test-all test-slurm cases lint bench freeze unlock lock clean-results
+.PHONY: run identify test test-all test-slurm cases lint bench freeze unlock lock clean-results
 
 $(STAMP): requirements.lock
 	$(PYTHON) -m venv $(VENV)
@@ -34,6 +34,11 @@ run: $(NATIVE)
 	  --config protocol_profile=$(PROTOCOL) protocol_dir=$(PROTOCOL_DIR)
 	$(BIN)/snakemake --workflow-profile workflow/profiles/$(PROFILE) --cores $(CORES) \
 	  --config protocol_profile=$(PROTOCOL) protocol_dir=$(PROTOCOL_DIR)
+
+# The preregistered platform identification (docs/identification.md) into results/identify/.
+identify: $(NATIVE)
+	$(BIN)/snakemake -s workflow/identify.smk --workflow-profile workflow/profiles/$(PROFILE) \
+	  --cores $(CORES) --config protocol_profile=identify protocol_dir=$(PROTOCOL_DIR)
 
 test: $(NATIVE)
 	$(BIN)/pytest -m "not slow and not slurm" -n auto --dist loadfile

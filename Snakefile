@@ -27,6 +27,13 @@ validate(config, "workflow/schemas/config.schema.yaml")
 
 include: "workflow/rules/common.smk"
 include: "workflow/rules/protocol.smk"
+
+
+if PROTOCOL.identification is not None:
+    raise WorkflowError(f"profile '{PROFILE}' is an identification: use make identify "
+                        "(workflow/identify.smk)")
+
+
 include: "workflow/rules/sessions.smk"
 include: "workflow/rules/endpoints.smk"
 include: "workflow/rules/calibrate.smk"

@@ -295,6 +295,22 @@ def empty_trace_endpoints() -> dict:
     return out
 
 
+SETTLE_WINDOW_S = 0.5
+"""Trailing part of a settle trace averaged as the settled state (s): the elements reach
+a full command in 0.5 s at slew rate 2/s (paper Sec. IV); settle runs last seconds."""
+
+
+def settled_state(trace: pd.DataFrame, window_s: float = SETTLE_WINDOW_S) -> dict[str, float]:
+    """The settled state of a flat-ground, zero-speed run (paper Table I, static
+    authority): mean COM height ``z_m`` and ``pitch_rad`` over the samples with
+    t_s >= t_end - window_s (NaN for an empty trace)."""
+    if trace.empty:
+        return {"z_m": math.nan, "pitch_rad": math.nan}
+    t = trace["t_s"].to_numpy(dtype=float)
+    tail = trace[t >= t[-1] - window_s - 1e-9]
+    return {"z_m": float(tail["z_m"].mean()), "pitch_rad": float(tail["pitch_rad"].mean())}
+
+
 def run_endpoints(trace: pd.DataFrame, record, params=None) -> dict:
     """Endpoints of one run (docs/interfaces.md, run-table columns;
     docs/statistics.md, endpoints).

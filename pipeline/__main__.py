@@ -26,6 +26,14 @@
                                --spec F.json --runs results/S/runs.parquet --out F.png
     python -m pipeline report  --profile P --out results/report
     python -m pipeline verify  --profile P [--stage1 S ...]
+    python -m pipeline identify-sobol  --profile P --part N --candidates F --runs F
+    python -m pipeline identify-refine --profile P --round R --centre C --history F ...
+                               --candidates F --runs F
+    python -m pipeline identify-check  --profile P --rank K --session N --history F ...
+                               --out F
+    python -m pipeline identify-select --profile P --history F ... --check_runs F ...
+                               --checks F --conflicts F --result F
+    python -m pipeline identify-report --profile P --out results/identify
 
 Global options: ``--protocol-dir DIR`` (default ``protocol``; the ci test profile lives in
 ``tests/protocol``) and ``--stage2-lock FILE`` (default ``results/stage2.lock``).
@@ -175,7 +183,38 @@ COMMANDS = {
         "re-simulate, verify and draw one replay"),
     "report": Command(cmd_report, (), "report", cmd_report.__doc__),
     "verify": Command(cmd_verify, (), "all", cmd_verify.__doc__),
+    "identify-sobol": Command(
+        job("pipeline.identify.job:write_sobol",
+            lambda f, a, p: f(p, a.part, a.candidates, a.runs)),
+        ("part", "candidates", "runs"), "identify_sobol", "one part of the Sobol search"),
+    "identify-refine": Command(
+        job("pipeline.identify.job:write_refine",
+            lambda f, a, p: f(p, a.round, a.centre, a.history, a.candidates, a.runs)),
+        ("round", "centre", "history", "candidates", "runs"), "identify_refine",
+        "one centre of one refinement round"),
+    "identify-check": Command(
+        job("pipeline.identify.job:write_check",
+            lambda f, a, p: f(p, a.rank, a.session, a.history, a.out)),
+        ("rank", "session", "history"), "identify_check",
+        "one check session of one of the best candidates"),
+    "identify-select": Command(
+        job("pipeline.identify.job:write_selection",
+            lambda f, a, p: f(p, a.history, a.check_runs, a.checks, a.conflicts, a.result)),
+        ("history", "check_runs", "checks", "conflicts", "result"), "identify_select",
+        "the identification's checks, conflicts and result"),
+    "identify-report": Command(
+        job("pipeline.report.identification:write_report", lambda f, a, p: f(p, a.out)),
+        (), "identify_report", "the identification's report, figure and verified records"),
 }
+
+INT_ARGS = ("session", "pair", "part", "round", "centre", "rank")
+PATH_ARGS = ("runs", "spec", "trace", "candidates", "checks", "conflicts", "result",
+             *layout.SELECTOR_TABLES)
+LIST_ARGS = ("history", "check_runs")
+"""Arguments that take one or more paths."""
+NO_OUT = ("calibrate", "verify", "session", "identify-sobol", "identify-refine",
+          "identify-select")
+"""Commands that write named outputs instead of one ``--out``."""
 
 
 def parser() -> argparse.ArgumentParser:
@@ -195,12 +234,14 @@ def parser() -> argparse.ArgumentParser:
     for name, command in COMMANDS.items():
         p = sub.add_parser(name, help=command.help)
         p.add_argument("--profile", required=True)
-        if name not in ("calibrate", "verify", "session"):
+        if name not in NO_OUT:
             p.add_argument("--out", type=Path, required=name != "check")
         for arg in command.args:
+            if arg in LIST_ARGS:
+                p.add_argument(f"--{arg}", required=True, nargs="+", type=Path)
+                continue
             p.add_argument(f"--{arg}", required=True,
-                           type=int if arg in ("session", "pair") else Path
-                           if arg in ("runs", "spec", "trace", *layout.SELECTOR_TABLES) else str)
+                           type=int if arg in INT_ARGS else Path if arg in PATH_ARGS else str)
         if name == "cross-effects":
             p.add_argument("--runs", required=True, nargs="+", type=Path,
                            help="the run table of every study of the family")

@@ -46,3 +46,38 @@ def session_paths(template: str, study_id: str, study) -> list[str]:
     """``template`` filled for every session of a study."""
     return [template.format(study=study_id, condition=c, session=s)
             for c, s in sessions_of(study)]
+
+
+IDENTIFY_DIR = f"{RESULTS}/identify"
+"""Outputs of ``make identify`` (docs/identification.md)."""
+IDENTIFY_SOBOL = f"{IDENTIFY_DIR}/search/sobol/part={{part}}/{{table}}.parquet"
+IDENTIFY_REFINE = (f"{IDENTIFY_DIR}/search/refine/round={{round}}/centre={{centre}}/"
+                   f"{{table}}.parquet")
+IDENTIFY_TABLES = ("candidates", "runs")
+"""The two tables of a search job, by ``{table}``: one row per candidate, one per run."""
+IDENTIFY_CHECK = f"{IDENTIFY_DIR}/check/rank={{rank}}/session={{session}}.parquet"
+IDENTIFY_CHECKS = f"{IDENTIFY_DIR}/checks.parquet"
+IDENTIFY_CONFLICTS = f"{IDENTIFY_DIR}/conflicts.parquet"
+IDENTIFY_RESULT = f"{IDENTIFY_DIR}/identified.parquet"
+IDENTIFY_REPORT = f"{IDENTIFY_DIR}/report.md"
+IDENTIFY_FIGURE = f"{IDENTIFY_DIR}/search.png"
+IDENTIFY_RECORDS = f"{IDENTIFY_DIR}/records.json"
+
+
+def identify_search_paths(design, table: str, before_round: int | None = None) -> list[str]:
+    """The search tables ``table`` of every Sobol part and of every refinement round before
+    ``before_round`` (all rounds if None), in a fixed order (``design``: the method's
+    ``pipeline.protocol.identification.Design``)."""
+    last = design.refine_rounds if before_round is None else before_round - 1
+    paths = [IDENTIFY_SOBOL.format(part=p, table=table)
+             for p in range(1, design.sobol_batches + 1)]
+    paths += [IDENTIFY_REFINE.format(round=r, centre=c, table=table)
+              for r in range(1, last + 1) for c in range(1, design.refine_centres + 1)]
+    return paths
+
+
+def identify_check_paths(design) -> list[str]:
+    """Every check session's table, by rank then session."""
+    return [IDENTIFY_CHECK.format(rank=k, session=s)
+            for k in range(1, design.check_candidates + 1)
+            for s in range(1, design.check_sessions + 1)]

@@ -413,3 +413,12 @@ def profile_history(root: Path, profile: str) -> list[dict[str, Any]]:
 def deviations(root: Path, profile: str) -> list[dict[str, Any]]:
     """Every freeze of ``profile`` after its first (the preregistration)."""
     return profile_history(root, profile)[1:]
+
+
+def frozen_entry(protocol) -> dict:
+    """The lock entry the protocol matches (``freeze.verify``), with its UTC time."""
+    entry = verify(protocol)
+    frozen = next((e for e in profile_history(protocol.root, protocol.profile)
+                   if e["sequence"] == entry["sequence"]), None)
+    return frozen or {"sequence": entry["sequence"], "frozen_at_utc": "-", "reason": "",
+                      "code_version": entry.get("code_version", "-")}

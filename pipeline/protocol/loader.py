@@ -13,6 +13,7 @@ from typing import Any
 
 import yaml
 
+from pipeline.protocol import identification as identification_mod
 from pipeline.protocol import located as located_mod
 from pipeline.protocol import model, rules, sanity, strict_yaml
 from pipeline.protocol.canonical import sha256_of
@@ -86,6 +87,19 @@ class Protocol:
     @property
     def profile_doc(self) -> dict:
         return self.documents[f"profiles/{self.profile}.yaml"]
+
+    @property
+    def identification_doc(self) -> dict | None:
+        """The identification method's document of an identification profile, else None."""
+        name = self.profile_doc.get("identification")
+        return None if name is None else self.documents[f"identification/{name}.yaml"]
+
+    @cached_property
+    def identification(self) -> "identification_mod.Identification | None":
+        """The identification method (``make identify``; docs/identification.md), or None
+        for a profile that runs studies."""
+        doc = self.identification_doc
+        return None if doc is None else identification_mod.Identification.from_doc(doc)
 
     @property
     def study_docs(self) -> dict[str, dict]:
@@ -274,12 +288,16 @@ def load(profile: str, root: Path = PROTOCOL_DIR, stage2_lock: Path | None = Non
         documents[rel] = parse_file(root, rel, validate)
     selected = [("studies", s) for s in documents[prof_rel]["studies"]]
     selected += [("claims", c) for c in documents[prof_rel]["claims"]]
+    if "identification" in documents[prof_rel]:
+        selected.append(("identification", documents[prof_rel]["identification"]))
     for key, name in selected:
         rel = f"{key}/{name}.yaml"
         if not (root / rel).is_file():
-            index = documents[prof_rel][key].index(name)
-            kind = "study" if key == "studies" else "claim family"
-            raise ProtocolError(str(root / prof_rel), f"{key}[{index}]", f"unknown {kind}",
+            kind = {"studies": "study", "claims": "claim family",
+                    "identification": "identification method"}[key]
+            field = (key if key == "identification"
+                     else f"{key}[{documents[prof_rel][key].index(name)}]")
+            raise ProtocolError(str(root / prof_rel), field, f"unknown {kind}",
                                 f"'{name}': no file {root / rel}")
         documents[rel] = parse_file(root, rel, validate)
     protocol = Protocol(profile, root, documents)

@@ -30,7 +30,8 @@ SCHEMA_DIR = Path(__file__).resolve().parents[2] / "workflow" / "schemas"
 def schema_name(rel: str) -> str:
     """The schema (``workflow/schemas/<name>.schema.yaml``) a protocol file obeys."""
     folder, _, stem = rel.rpartition("/")
-    return {"studies": "study", "claims": "claims", "profiles": "profile"}.get(
+    return {"studies": "study", "claims": "claims", "profiles": "profile",
+            "identification": "identification"}.get(
         folder, stem.removesuffix(".yaml"))
 
 

@@ -62,8 +62,23 @@ def _kind(path: str) -> str:
     return "tables"
 
 
+def identification_records(design) -> list[str]:
+    """Every record of an identification profile (``make identify``): its result, checks
+    and conflicts, every check session's table, and every search table (candidates and
+    runs), in a fixed order; ``design`` is the method's design."""
+    paths = [layout.IDENTIFY_RESULT, layout.IDENTIFY_CHECKS, layout.IDENTIFY_CONFLICTS]
+    paths += layout.identify_check_paths(design)
+    for table in layout.IDENTIFY_TABLES:
+        paths += layout.identify_search_paths(design, table)
+    return paths
+
+
 def report_inputs(protocol) -> list[str]:
-    """The tables the report reads, the roots of the chain, in a fixed order."""
+    """The tables the report reads, the roots of the chain, in a fixed order (for an
+    identification profile, every record of it: no table reads the search's run
+    tables)."""
+    if protocol.identification is not None:
+        return identification_records(protocol.identification.design)
     paths = []
     for study in protocol.studies:
         paths += [layout.STUDY_RUNS.format(study=study), layout.STUDY_EFFECTS.format(study=study)]
@@ -86,6 +101,8 @@ def expected_records(protocol) -> list[str]:
     all``), so a deleted intermediate is rebuilt, with everything made from it, even when
     the outputs downstream of it still exist."""
     paths = report_inputs(protocol)
+    if protocol.identification is not None:
+        return paths
     for study_id, study in protocol.studies.items():
         for template in (layout.SESSION_SPEC, layout.SESSION_RUNS, layout.SESSION_TRACE):
             paths += layout.session_paths(template, study_id, study)

@@ -36,15 +36,15 @@ def check_result_set(protocol, stage1: list[str] | None = None,
         raise provenance.ProvenanceError(
             f"{unreached[0]}: not recorded as an input by any table of the result set "
             f"({len(unreached)} such records): the tables were made from other records")
-    records = workdir / layout.REPORT_RECORDS
+    name = (layout.REPORT_RECORDS if protocol.identification is None
+            else layout.IDENTIFY_RECORDS)
     try:
-        reported = json.loads(records.read_text(encoding="utf-8"))["root_sha256"]
+        reported = json.loads((workdir / name).read_text(encoding="utf-8"))["root_sha256"]
     except (OSError, ValueError, KeyError, TypeError) as exc:
-        raise provenance.ProvenanceError(f"{layout.REPORT_RECORDS}: unreadable ({exc})"
-                                         ) from exc
+        raise provenance.ProvenanceError(f"{name}: unreadable ({exc})") from exc
     if reported != result.root_sha256:
         raise provenance.ProvenanceError(
-            f"{layout.REPORT_RECORDS}: root hash {reported} differs from the result set's "
+            f"{name}: root hash {reported} differs from the result set's "
             f"{result.root_sha256}: the report was made from other records")
     return result
 

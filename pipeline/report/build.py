@@ -18,6 +18,7 @@ from pathlib import Path
 import pandas as pd
 
 import provenance
+from analysis.endpoints import settled_state
 from pipeline import boundary, layout
 from pipeline.calibration import gatetable
 from pipeline.protocol import design, freeze
@@ -62,7 +63,7 @@ TABLES, FIGURES = _relative(layout.REPORT_TABLES), _relative(layout.REPORT_FIGUR
 def provenance_rows(protocol, result: chain.ResultChain) -> pd.DataFrame:
     """Protocol hash, the freeze it matches, the root hash of the verified result set, the
     code at freeze and now, package versions."""
-    frozen = frozen_entry(protocol)
+    frozen = freeze.frozen_entry(protocol)
     packages = {**provenance.package_versions(), "matplotlib": metadata.version("matplotlib")}
     return pd.DataFrame([
         ("protocol profile", protocol.profile),
@@ -93,7 +94,7 @@ def static_summaries(protocol, studies) -> dict[str, pd.DataFrame]:
         for (condition, session), runs in study.runs.groupby(["condition", "session"]):
             traces = inputs.traces(protocol, study.id, condition, int(session),
                                    list(runs["run_id"]))
-            settled += [{"run_id": rid, **static_mod.settled_state(trace)}
+            settled += [{"run_id": rid, **settled_state(trace)}
                         for rid, trace in traces.items()]
         out[study.id] = static_mod.static_summary(study.runs, pd.DataFrame(settled),
                                                   neutral[0], arms)
@@ -177,18 +178,9 @@ def boundary_blocks(protocol, scans: dict[str, pd.DataFrame], table) -> list[Blo
     return blocks
 
 
-def frozen_entry(protocol) -> dict:
-    """The lock entry the protocol matches (``freeze.verify``), with its UTC time."""
-    entry = freeze.verify(protocol)
-    frozen = next((e for e in freeze.profile_history(protocol.root, protocol.profile)
-                   if e["sequence"] == entry["sequence"]), None)
-    return frozen or {"sequence": entry["sequence"], "frozen_at_utc": "-", "reason": "",
-                      "code_version": entry.get("code_version", "-")}
-
-
 def headline(protocol, result: chain.ResultChain, n_deviations: int) -> str:
     """The report's first line: profile, protocol hash and its freeze, the result set."""
-    frozen = frozen_entry(protocol)
+    frozen = freeze.frozen_entry(protocol)
     refrozen = (f", re-frozen {n_deviations} time(s) since its preregistration "
                 f"([appendix](#deviations))" if n_deviations else "")
     when = str(frozen["frozen_at_utc"]).replace("T", " ")[:16]

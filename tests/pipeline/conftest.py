@@ -14,21 +14,23 @@ TEST_PROTOCOL = REPO / "tests" / "protocol"
 shared files, and its own prereg.lock."""
 
 
-REPOSITORY_PROFILES = ("ci", "default", "full")
+REPOSITORY_PROFILES = ("ci", "default", "full", "identify", "identify_ci")
 """Every profile of the repository: the paper's (protocol/) and the ci test profile."""
 
 
 def repository_protocol(profile: str) -> Path:
-    """The directory a repository profile lives in: tests/protocol for ci, else protocol/."""
-    return TEST_PROTOCOL if profile == "ci" else REPO / "protocol"
+    """The directory a repository profile lives in: tests/protocol for the test profiles
+    (ci, identify_ci), else protocol/."""
+    return TEST_PROTOCOL if profile in ("ci", "identify_ci") else REPO / "protocol"
 
 
 def copy_protocol(parent: Path) -> Path:
-    """``parent/protocol``: a copy of protocol/ (without its lock) with the ci test
-    protocol's profile, studies and claims added, so that every profile loads from it."""
+    """``parent/protocol``: a copy of protocol/ (without its lock) with the test protocol's
+    profiles, studies, claims and identification methods added, so that every profile
+    loads from it."""
     target = parent / "protocol"
     shutil.copytree(REPO / "protocol", target, ignore=shutil.ignore_patterns("prereg.lock"))
-    for folder in ("profiles", "studies", "claims"):
+    for folder in ("profiles", "studies", "claims", "identification"):
         shutil.copytree(TEST_PROTOCOL / folder, target / folder, dirs_exist_ok=True)
     return target
 

@@ -127,8 +127,9 @@ def _write_lock(directory, lock):
 
 def _make_history(directory):
     """Freeze every profile (history[0..2]: ci, default, full), then re-freeze ci twice
-    after an edit each (history[3], history[4]): ci has a first, a middle and a last entry."""
-    freeze.freeze(directory)
+    after an edit each (history[3], history[4]): ci has a first, a middle and a last entry.
+    The identification profiles stay unfrozen: the lock of this directory freezes three."""
+    freeze.freeze(directory, ["ci", "default", "full"])
     study = directory / "studies" / "ci_static.yaml"
     edit_yaml(study, lambda d: d.update(timeout_s=9.0))
     freeze.freeze(directory, ["ci"], reason="longer settle")
@@ -264,7 +265,8 @@ def test_new_sequence_follows_the_highest_despite_gaps(protocol_dir):
     edit_yaml(protocol_dir / "studies" / "ci_static.yaml", lambda d: d.update(seed=7))
     (entry,) = freeze.freeze(protocol_dir, ["ci"], reason="r")
     assert entry["sequence"] == highest + 1
-    assert entry["previous_entry_sha256"] == history[-1]["entry_sha256"]
+    last_ci = [e for e in history if e["profile"] == "ci"][-1]
+    assert entry["previous_entry_sha256"] == last_ci["entry_sha256"]
     freeze.verify(protocol.load("ci", protocol_dir))
 
 

@@ -7,6 +7,7 @@ import pandas as pd
 import pytest
 
 from analysis.contrasts import contrast_table, cross_study_table
+from analysis.endpoints import settled_state
 from pipeline import protocol
 from pipeline.protocol.errors import ProtocolError
 from pipeline.protocol.model import freeze
@@ -148,7 +149,7 @@ def _trace(z_end, pitch_end):
 def test_settled_state_averages_the_last_window():
     trace = _trace(0.7, 0.05)
     trace.loc[10, "z_m"] = 0.76                      # last sample differs: mean of 6 samples
-    state = static.settled_state(trace, window_s=0.5)
+    state = settled_state(trace, window_s=0.5)
     assert state["z_m"] == pytest.approx((0.7 * 5 + 0.76) / 6)
     assert state["pitch_rad"] == pytest.approx(0.05)
 

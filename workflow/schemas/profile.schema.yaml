@@ -6,12 +6,25 @@ description: >
 type: object
 additionalProperties: false
 required: [profile, description, studies, claims]
+if: {required: [identification]}
+then:
+  properties:
+    studies: {maxItems: 0}
+    claims: {maxItems: 0}
+else:
+  properties:
+    studies: {minItems: 1}
 properties:
   profile: {type: string, pattern: "^[a-z][a-z0-9_]*$", description: equals the file name}
   description: {type: string, minLength: 1}
+  identification:
+    description: >
+      an identification profile (make identify): the method protocol/identification/<id>.yaml;
+      it selects no study or claim family
+    type: string
+    pattern: "^[a-z][a-z0-9_]*$"
   studies:
     type: array
-    minItems: 1
     uniqueItems: true
     items: {type: string, pattern: "^[a-z][a-z0-9_]*$"}
   claims:

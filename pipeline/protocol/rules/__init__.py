@@ -19,6 +19,7 @@ first error a bad protocol reports):
 - ``families``: claim families, contrasts, cross-study families and their terms, weights,
   gate sets;
 - ``replays``: the profile's replays;
+- ``identification``: an identification profile's method (it selects no study);
 - ``located_conditions``: located conditions resolved from the stage-2 lock.
 """
 
@@ -40,6 +41,7 @@ from pipeline.protocol.rules.families import (
     check_cross_study_family,
     check_family,
 )
+from pipeline.protocol.rules.identification import check_identification
 from pipeline.protocol.rules.located_conditions import check_located
 from pipeline.protocol.rules.replays import check_replays
 from pipeline.protocol.rules.selector import check_gated_conditions, check_selector_study
@@ -68,6 +70,7 @@ __all__ = [
     "check_cross_study_family",
     "check_family",
     "check_gated_conditions",
+    "check_identification",
     "check_located",
     "check_overrides",
     "check_perturbation_audit",
@@ -83,6 +86,9 @@ def check(protocol) -> None:
     file_named(protocol, f"profiles/{protocol.profile}.yaml", "profile")
     check_control_period(protocol)
     check_controllers(protocol)
+    if protocol.identification_doc is not None:
+        check_identification(protocol)
+        return
     for study_id in protocol.profile_doc["studies"]:
         check_study(protocol, study_id)
         check_overrides(protocol, study_id)

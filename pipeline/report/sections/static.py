@@ -1,9 +1,10 @@
 """Static-authority summary (paper Sec. V-B and Table I, "static authority").
 
-The run table has no settled ride-height or static-pitch endpoint (``analysis.endpoints``
-computes jump endpoints), so the report computes them here from the settle traces of a
-flat-ground, zero-speed study: per run, the settled state is the mean of the COM height
-``z_m`` and of ``pitch_rad`` over the last ``SETTLE_WINDOW_S`` of the trace; per pair,
+The run table has no settled ride-height or static-pitch endpoint (its endpoints are the
+jump endpoints), so the report computes them here from the settle traces of a
+flat-ground, zero-speed study: per run, the settled state
+(``analysis.endpoints.settled_state``) is the mean of the COM height ``z_m`` and of
+``pitch_rad`` over the last ``SETTLE_WINDOW_S`` of the trace; per pair,
 each arm's change is its settled state minus the reference arm's (the neutral
 controller) in the same (condition, session, pair); per arm, the mean, min and max of
 those paired changes. Ride height is the chassis COM height, so a change in it is the
@@ -14,9 +15,7 @@ import math
 
 import pandas as pd
 
-#: trailing part of a settle trace averaged as the settled state (the elements reach a
-#: full command in 0.5 s at slew rate 2/s, paper Sec. IV; settle runs last seconds)
-SETTLE_WINDOW_S = 0.5
+from analysis.endpoints import SETTLE_WINDOW_S
 
 PAIR = ["condition", "session", "pair"]
 SOURCE = (f"the run table has no settled ride-height or static-pitch endpoint, so the "
@@ -24,15 +23,6 @@ SOURCE = (f"the run table has no settled ride-height or static-pitch endpoint, s
           f"`pipeline/report/sections/static.py`: per run the mean of `z_m` (COM height) and "
           f"`pitch_rad` over the last {SETTLE_WINDOW_S} s, per pair each arm minus the "
           f"neutral arm, per arm the mean, min and max over pairs.")
-
-
-def settled_state(trace: pd.DataFrame, window_s: float = SETTLE_WINDOW_S) -> dict[str, float]:
-    """Mean ``z_m`` and ``pitch_rad`` over the samples with t_s >= t_end - window_s."""
-    if trace.empty:
-        return {"z_m": math.nan, "pitch_rad": math.nan}
-    t = trace["t_s"].to_numpy(dtype=float)
-    tail = trace[t >= t[-1] - window_s - 1e-9]
-    return {"z_m": float(tail["z_m"].mean()), "pitch_rad": float(tail["pitch_rad"].mean())}
 
 
 def static_summary(runs: pd.DataFrame, settled: pd.DataFrame, reference_arm: str,
