@@ -92,8 +92,17 @@ class Evaluator:
 
     def run(self, spec: dict) -> tuple[dict, dict[str, float]]:
         """(record, quantities) of one run spec; a run that ends incomplete is kept with
-        its reason, its quantities NaN."""
-        parsed = self.session.validate(spec)
+        its reason, its quantities NaN. A spec sim refuses (a candidate platform that is not
+        a physical car, e.g. a chassis inertia that violates the triangle inequality) is
+        kept the same way, with ``refused: <sim's message>`` as its reason: it is a point of
+        the search, not an error of the job."""
+        try:
+            parsed = self.session.validate(spec)
+        except ValueError as exc:
+            record = {"run_id": spec["run_id"], **spec["meta"], "complete": False,
+                      "reason": f"refused: {exc}"}
+            return record, quantities.run_quantities(None, record, self.endpoint_params,
+                                                     math.nan, math.nan)
         run = self.session.run_parsed(parsed, spec)
         record = run_record(run, parsed)
         q = quantities.run_quantities(run.trace, record, self.endpoint_params,
@@ -132,15 +141,15 @@ def run_row(record: Mapping, q: Mapping[str, float]) -> dict:
     return row
 
 
-def is_missing(value: float) -> bool:
-    return isinstance(value, float) and math.isnan(value)
-
-
-def candidate_row(candidate, method: Identification, scored: Scored) -> dict:
-    """The candidates-table row: identity, unit coordinates, parameter values, loss and
-    every target's value and term."""
+def candidate_row(candidate, method: Identification, scored: Scored,
+                  runs: list[dict]) -> dict:
+    """The candidates-table row: identity, unit coordinates, parameter values, how many of
+    its runs ended incomplete and whether sim refused its platform, loss and every
+    target's value and term."""
     row = {"candidate_id": candidate.id, "stage": candidate.stage, "round": candidate.round,
-           "centre": candidate.centre}
+           "centre": candidate.centre,
+           "incomplete_runs": sum(not r["complete"] for r in runs),
+           "refused": any(str(r["reason"]).startswith("refused:") for r in runs)}
     values = candidate.values(method)
     for p, u in zip(method.parameters, candidate.unit, strict=True):
         row[f"u_{p.id}"] = u
@@ -160,5 +169,5 @@ def evaluate(protocol, method: Identification, candidates: Iterable
         for candidate in candidates:
             rows, scored = ev.candidate(method, candidate.id, candidate.values(method))
             run_rows += rows
-            cand_rows.append(candidate_row(candidate, method, scored))
+            cand_rows.append(candidate_row(candidate, method, scored, rows))
     return cand_rows, run_rows

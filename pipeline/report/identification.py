@@ -168,7 +168,9 @@ def document(protocol, out: Path) -> list:
         Text(("**Identified: " + chosen + ".** " if chosen else "**Not identified.** ")
              + str(result["reason"])),
         Text(f"{len(candidates)} candidates evaluated nuisance-free ({n_sobol} Sobol, "
-             f"{len(candidates) - n_sobol} refinement); best search loss "
+             f"{len(candidates) - n_sobol} refinement; "
+             f"{int(candidates['refused'].astype(bool).sum())} refused by sim as not a "
+             "physical car, kept as failures); best search loss "
              f"{best_row['loss']:.4g} ({best_row['candidate_id']}). "
              + (f"The refinement stopped: {'; '.join(stopped)}." if stopped else
                 "The refinement ran every round.")),

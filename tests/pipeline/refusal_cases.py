@@ -138,6 +138,7 @@ def _at_end(original: bytes) -> str:
 
 STATIC, JUMP, CAL = "studies/ci_static.yaml", "studies/ci_jump.yaml", "studies/ci_calibration.yaml"
 CTRL = "controllers.yaml"
+IDENT = "identification/ci_identify.yaml"
 FINITE, KEYS, JSON = "numbers are finite", "mapping keys are strings", "values are JSON data"
 ANCHOR, UTF8 = "no anchors or aliases", "not UTF-8"
 EXTRA, TYPE = "schema rule 'additionalProperties'", "schema rule 'type'"
@@ -295,6 +296,53 @@ CASES: tuple[Case, ...] = (
                                              {"amplitude_m": 0.04, "wavelength_m": 0.001,
                                               "count": 10**6}),
          JUMP, "conditions[0].terrain_overrides", MAX),
+    # the identification method (profile identify_ci): baseline arms only, known ids, sound
+    # ranges, checks that fit the design
+    *(Case(f"identify-{cid}", put(IDENT, path, value), IDENT, field, rule, "identify_ci")
+      for cid, path, value, field, rule in (
+          ("unknown-parameter", ("parameters", 0, "id"), "spring_gain",
+           "parameters[0].id", "unknown parameter"),
+          ("empty-range", ("parameters", 0, "high"), 1.0, "parameters[0].high",
+           "must exceed low"),
+          ("log-from-zero", ("parameters", 1, "scale"), "log", "parameters[1].low",
+           "must be > 0 on a log scale"),
+          ("treatment-arm-on-a-jump", ("conditions", 2, "controller"), "static_dart",
+           "conditions[2].controller", "not a baseline arm"),
+          ("selector-arm", ("conditions", 2, "controller"), "dart_s",
+           "conditions[2].controller", "not a baseline arm"),
+          ("preset-on-a-jump", ("conditions", 2, "controller"), "static_nose_up",
+           "conditions[2].controller", "not a baseline arm"),
+          ("unknown-terrain", ("conditions", 2, "terrain"), "tabletop_99",
+           "conditions[2].terrain", "unknown terrain profile"),
+          ("speed-on-flat", ("conditions", 0, "entry_speed_mps"), 5.0,
+           "conditions[0].entry_speed_mps", "0 on flat ground and only there"),
+          ("unknown-noise", ("conditions", 2, "noise"), "stormy", "conditions[2].noise",
+           "unknown noise model"),
+          ("unknown-quantity", ("targets", 1, "quantity"), "bounce", "targets[1].quantity",
+           "unknown quantity"),
+          ("unknown-target-condition", ("targets", 1, "condition"), "dart_99_1",
+           "targets[1].condition", "unknown condition"),
+          ("reference-on-a-jump-quantity", ("targets", 1, "reference"), "static_neutral",
+           "targets[1].reference", "a static change and only it has a reference"),
+          ("inverted-bounds", ("targets", 0, "upper"), 1.0, "targets[0].upper",
+           "must be >= lower"),
+          ("soft-with-check", ("targets", 3, "check"), {"all_runs": True}, "targets[3].check",
+           "a hard target and only it has a check"),
+          ("count-beyond-pairs", ("targets", 1, "check"), {"min_successes": 3},
+           "targets[1].check.min_successes", "more than the check's pairs"),
+          ("count-on-a-static-run", ("targets", 0, "check"), {"max_successes": 1},
+           "targets[0].check.max_successes", "a count check reads one jump condition"),
+          ("sobol-not-a-power-of-two", ("design", "sobol", "points"), 6,
+           "design.sobol.points", "must be a power of two"),
+          ("duplicate-condition", ("conditions", 1, "id"), "static_neutral",
+           "conditions[1].id", "duplicate id"),
+          ("method-not-its-file-name", ("identification",), "other", "identification",
+           "must equal the file name"),
+          ("unknown-key", ("design", "refine", "patience"), 3, "design.refine.patience", EXTRA),
+      )),
+    Case("identify-profile-with-studies", put("profiles/identify_ci.yaml", ("studies",),
+                                              ["ci_static"]),
+         "profiles/identify_ci.yaml", "studies", "schema rule 'maxItems'", "identify_ci"),
 )
 
 EDGES: tuple[Edge, ...] = (
