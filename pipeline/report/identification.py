@@ -46,8 +46,12 @@ def search_figure(method: Identification, candidates: pd.DataFrame, checked: pd.
     floor = max(1e-3, float(np.nanmin(loss[loss > 0])) / 2) if (loss > 0).any() else 1e-3
     shown = np.maximum(loss, floor)
     sobol = (candidates["stage"] == "sobol").to_numpy()
-    ax.scatter(order[sobol], shown[sobol], s=8, color="#7f7f7f", label="Sobol")
-    ax.scatter(order[~sobol], shown[~sobol], s=10, color="#1f77b4", label="refinement")
+    refused = candidates["refused"].astype(bool).to_numpy()
+    kinds = (("Sobol", sobol & ~refused, dict(s=8, color="#7f7f7f")),
+             ("refinement", ~sobol & ~refused, dict(s=10, color="#1f77b4")),
+             ("refused by sim", refused, dict(s=10, color="#bbbbbb", marker="x")))
+    for label, mask, style in kinds:
+        ax.scatter(order[mask], shown[mask], label=label, **style)
     ax.plot(order, np.maximum(np.minimum.accumulate(loss), floor), color="#d62728",
             label="best so far")
     ax.set_yscale("log")
@@ -59,7 +63,8 @@ def search_figure(method: Identification, candidates: pd.DataFrame, checked: pd.
     for i, p in enumerate(params):
         a = fig.add_subplot(grid[1 + i // cols, i % cols])
         u = candidates[f"{search.UNIT_PREFIX}{p.id}"].to_numpy(dtype=float)
-        a.scatter(u, shown, s=4, color="#7f7f7f")
+        for _, mask, style in kinds:
+            a.scatter(u[mask], shown[mask], **{**style, "s": 4})
         a.scatter(u[ringed], shown[ringed], s=30, facecolors="none", edgecolors="#d62728")
         if chosen is not None:
             pick = (candidates["candidate_id"] == chosen).to_numpy()
@@ -190,8 +195,9 @@ def document(protocol, out: Path) -> list:
               wide=True),
         Heading(2, "The search"),
         Figure(FIGURE, "Loss of every candidate in evaluation order (top) and against each "
-               "parameter's position in its range; ringed: the checked candidates; star: "
-               "the chosen one.", anchor="search"),
+               "parameter's position in its range (grey: Sobol, blue: refinement, crosses: "
+               "refused by sim, at the missing-term loss); ringed: the checked candidates; "
+               "star: the chosen one.", anchor="search"),
         Heading(2, "Conflicting targets"),
     ]
     unmet = conflicts[~conflicts["met_together"].astype(bool)].sort_values(

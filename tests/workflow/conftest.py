@@ -45,14 +45,16 @@ STAGE2_PENDING = "run again to build stage 2"
 run: two invocations)."""
 
 
-def snakemake(workdir: Path, *args: str, check: bool = True) -> subprocess.CompletedProcess:
-    """Run the Snakemake CLI on the ci profile in ``workdir``, and once more if it built
-    stage 1 of boundary location only, as `make run` does."""
+def snakemake(workdir: Path, *args: str, check: bool = True,
+              base: tuple[str, ...] | list[str] = tuple(CI)) -> subprocess.CompletedProcess:
+    """Run the Snakemake CLI with ``base`` (default: the ci profile) and ``args`` in
+    ``workdir``, and once more if it built stage 1 of boundary location only, as `make run`
+    does."""
     env = {**os.environ, "PYTHONDONTWRITEBYTECODE": "1"}
-    done = subprocess.run([*SNAKEMAKE, *CI, *args], cwd=workdir, capture_output=True,
+    done = subprocess.run([*SNAKEMAKE, *base, *args], cwd=workdir, capture_output=True,
                           text=True, timeout=600, env=env)
     if done.returncode == 0 and STAGE2_PENDING in done.stdout + done.stderr:
-        done = subprocess.run([*SNAKEMAKE, *CI, *args], cwd=workdir, capture_output=True,
+        done = subprocess.run([*SNAKEMAKE, *base, *args], cwd=workdir, capture_output=True,
                               text=True, timeout=600, env=env)
     if check and done.returncode != 0:
         raise AssertionError(f"snakemake failed ({done.returncode}):\n{done.stdout}\n"

@@ -31,7 +31,8 @@ from pipeline.protocol import located
 
 from .conftest import REPO, make_workdir
 
-PROTOCOL_DIRS = {"default": "protocol", "full": "protocol", "ci": "tests/protocol"}
+PROTOCOL_DIRS = {"default": "protocol", "full": "protocol", "ci": "tests/protocol",
+                 "identify": "protocol", "identify_ci": "tests/protocol"}
 """Profile -> its protocol directory, relative to the working directory."""
 STAGE2_LOCK = layout.STAGE2_LOCK
 """The stage-2 lock, relative to the working directory."""
@@ -49,11 +50,12 @@ FULL_DAG_RULES = {
 PROFILES = sorted(FULL_DAG_RULES)
 
 
-def dag_jobs(workdir: Path, profile: str) -> list[dict]:
+def dag_jobs(workdir: Path, profile: str, snakefile: str = "Snakefile") -> list[dict]:
     """The dry run's jobs (rule, wildcards) of ``profile`` in ``workdir``."""
     config = [f"protocol_profile={profile}", f"protocol_dir={PROTOCOL_DIRS[profile]}"]
     env = {**os.environ, "PYTHONDONTWRITEBYTECODE": "1"}
-    done = subprocess.run([sys.executable, str(HELPER), str(workdir), *config], cwd=workdir,
+    done = subprocess.run([sys.executable, str(HELPER), str(workdir), "--snakefile", snakefile,
+                           *config], cwd=workdir,
                           capture_output=True, text=True, timeout=120, env=env)
     assert done.returncode == 0, f"the DAG of '{profile}' does not build:\n{done.stderr}"
     return json.loads(done.stdout.strip().splitlines()[-1])["jobs"]
@@ -168,3 +170,18 @@ def test_every_rule_has_a_docstring():
                 if not body.startswith('"""'):
                     missing.append(f"{path.relative_to(REPO)}:{index + 1}: {line.strip()}")
     assert not missing, "rules without a docstring:\n  " + "\n  ".join(missing)
+
+
+@pytest.mark.parametrize("profile", ["identify", "identify_ci"])
+def test_dag_of_the_identification(profile):
+    """make identify's graph: one job per Sobol part, per refinement round and centre, per
+    check candidate and session; one selection, one report, one verification."""
+    design = load(REPO, profile).identification.design
+    jobs = dag_jobs(REPO, profile, "workflow/identify.smk")
+    counts = Counter(j["rule"] for j in jobs)
+    assert counts == {"identify_sobol": design.sobol_batches,
+                      "identify_refine": design.refine_rounds * design.refine_centres,
+                      "identify_check": design.check_candidates * design.check_sessions,
+                      "identify_select": 1, "identify_report": 1, "all": 1}
+    parts = sorted(int(j["wildcards"]["part"]) for j in jobs if j["rule"] == "identify_sobol")
+    assert parts == list(range(1, design.sobol_batches + 1))
