@@ -46,6 +46,7 @@ from pipeline.report.sections import claims, contrasts, integrity
 from pipeline.report.sections import decisions as decisions_mod
 from pipeline.report.sections import execution as execution_mod
 from pipeline.report.sections import perturbation as perturbation_mod
+from pipeline.report.sections import platform as platform_mod
 from pipeline.report.sections import static as static_mod
 from pipeline.report.sections.replays import replay_blocks
 
@@ -289,10 +290,12 @@ def document(protocol, out: Path) -> list[Block]:
     scans = inputs.load_boundary(protocol)
     data = figures.FigureInputs(protocol, studies, effects, inputs.condition_table(protocol),
                                 scans)
+    platform_line, platform_blocks = platform_mod.identification_summary(protocol)
     blocks: list[Block] = [
         Heading(1, f"DART-S reproduction report: profile `{protocol.profile}`", "top"),
         Text(headline(protocol, result, len(deviations))),
         Table(verdict_frame(claim_table), anchor="verdicts"),
+        Text(platform_line),
         Heading(2, "Paper claims", "paper-claims"),
         Text("Each headline claim of the paper, our number and the verdict: reproduced "
              "(every confirmatory contrast has Holm p < alpha, passes every gate and has the "
@@ -329,6 +332,7 @@ def document(protocol, out: Path) -> list[Block]:
 
     runs = pd.concat([integrity.run_summary(s.id, s.runs) for s in studies.values()],
                      ignore_index=True)
+    blocks += platform_blocks
     blocks += [Heading(2, "Appendix", "appendix"),
                Heading(3, "Provenance", "provenance"), Table(provenance_rows(protocol, result)),
                Heading(3, "Deviations from the preregistration", "deviations"),

@@ -92,7 +92,7 @@ def test_a_changed_search_record_is_refused_by_name(identify_run, tmp_path):
     path = layout.IDENTIFY_SOBOL.format(part=2, table="runs")
     table = pq.read_table(workdir / path)
     frame = table.to_pandas()
-    frame.loc[0, "max_abs_wheel_speed_radps"] = 0.0
+    frame.loc[0, "max_abs_wheel_speed_radps"] += 1.0
     edited = pa.Table.from_pandas(frame, preserve_index=False)
     pq.write_table(edited.replace_schema_metadata(table.schema.metadata), workdir / path)
     with pytest.raises(ProvenanceError, match=re.escape(f"{path}: content hash differs")):
@@ -107,9 +107,39 @@ def test_each_workflow_refuses_the_other_kind_of_profile(identify_run):
                             "protocol_profile=identify_ci", "protocol_dir=tests/protocol"],
                            cwd=identify_run, capture_output=True, text=True)
     assert study.returncode != 0
-    assert "profile 'identify_ci' is an identification: use make identify" in study.stderr
+    assert ("profile 'identify_ci' is an identification: use make identify"
+            in study.stdout + study.stderr)
     ident = subprocess.run([*SNAKEMAKE, "-n", "-s", "workflow/identify.smk", "--cores", "1",
                             "--config", "protocol_profile=ci", "protocol_dir=tests/protocol"],
                            cwd=identify_run, capture_output=True, text=True)
     assert ident.returncode != 0
-    assert "profile 'ci' runs studies, not an identification" in ident.stderr
+    assert "profile 'ci' runs studies, not an identification" in ident.stdout + ident.stderr
+
+
+def test_the_study_report_states_the_identification_it_finds(identify_run, tmp_path):
+    """The study report's section (pipeline.report.sections.platform): not run, the
+    verified result with its root hash, or, for a changed record, that it does not verify,
+    naming the record."""
+    from pipeline.report.render import markdown
+    from pipeline.report.sections.platform import identification_summary
+
+    ci = protocol.load("ci", identify_run / "tests/protocol")
+    line, _ = identification_summary(ci, tmp_path)
+    assert line.startswith("Platform: nominal. Identification: not run")
+    verified = chain.verify(_protocol(identify_run), identify_run)
+    line, blocks = identification_summary(ci, identify_run)
+    text = markdown.render(blocks)
+    assert f"root `{verified.root_sha256[:12]}`" in text and "profile `identify_ci`" in text
+    chosen = pq.read_table(identify_run / layout.IDENTIFY_RESULT).to_pylist()[0]["chosen"]
+    assert ("identified (not yet a platform" in line) == (chosen is not None)
+    workdir = tmp_path / "changed"
+    shutil.copytree(identify_run, workdir, symlinks=True)
+    path = layout.IDENTIFY_CHECK.format(rank=1, session=2)
+    table = pq.read_table(workdir / path)
+    frame = table.to_pandas()
+    frame.loc[0, "max_abs_wheel_speed_radps"] += 1.0
+    pq.write_table(pa.Table.from_pandas(frame, preserve_index=False)
+                   .replace_schema_metadata(table.schema.metadata), workdir / path)
+    line, blocks = identification_summary(ci, workdir)
+    assert line.endswith("its records do not verify. ([section](#identification))")
+    assert f"{path}: content hash differs" in markdown.render(blocks)

@@ -134,6 +134,14 @@ def calibration_inputs(wildcards):
                   table=embedding.embedded_tables(PROTOCOL, wildcards.study))
 
 
+def identification_records(wildcards):
+    """Input function: the identification's verified records, when `make identify` has
+    written them into this results directory (the report's section on it,
+    pipeline.report.sections.platform), so that a later identification redraws the
+    report; none otherwise."""
+    return [layout.IDENTIFY_RECORDS] if Path(layout.IDENTIFY_RECORDS).is_file() else []
+
+
 def replay_spec(wildcards):
     """Input function: the session spec a replay (replay.smk) re-simulates."""
     return layout.SESSION_SPEC.format(study=wildcards.study, condition=wildcards.condition,

@@ -27,6 +27,7 @@ rule report:
         branch_fidelity=expand(layout.STUDY_BRANCH_FIDELITY,
                                study=PROTOCOL.branch_fidelity_studies),
         replays=REPLAYS,
+        identification=identification_records,
         code=CODE["report"],
     output:
         md=report(layout.REPORT, caption="../report/report_md.rst", category="Report",
