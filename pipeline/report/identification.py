@@ -82,8 +82,8 @@ def _checks_frame(checks: pd.DataFrame) -> pd.DataFrame:
     for (cid, rank), group in checks.groupby(["candidate_id", "rank"], sort=False):
         row = {"rank": int(rank), "candidate": cid}
         for _, r in group.iterrows():
-            span = (f"{r['successes']}/{r['n']} pass" if "successes" in r["rule"]
-                    else f"{r['low']:.3g} … {r['high']:.3g}")
+            span = (f"{r['successes']}/{r['n']} runs pass the criterion; rule {r['rule']}"
+                    if "successes" in r["rule"] else f"{r['low']:.3g} … {r['high']:.3g}")
             row[r["target"]] = Badge("pass" if r["passed"] else "fail",
                                      "pass" if r["passed"] else "fail", span)
         row["at edge"] = group["at_edge"].iloc[0] or "—"
@@ -181,8 +181,10 @@ def document(protocol, out: Path) -> list:
                 "The refinement ran every round.")),
         Heading(2, "Check of the best candidates under nuisance"),
         Table(_checks_frame(checks), f"Hard targets over {method.design.check_sessions} "
-              f"sessions × {method.design.check_pairs} pairs per condition (badge note: "
-              "successes or the range of the quantity).", anchor="checks", wide=True),
+              f"sessions × {method.design.check_pairs} pairs per condition; the badge says "
+              "whether the target's rule holds, its note how many runs passed the "
+              "post-touchdown criterion, or the range of the quantity.", anchor="checks",
+              wide=True),
         Heading(2, "The chosen set against its ranges" if chosen else
                 "The best candidate against its ranges"),
         Table(_ranges_frame(method, shown, nominal_values(protocol)),
