@@ -100,7 +100,7 @@ class Evaluator:
             parsed = self.session.validate(spec)
         except ValueError as exc:
             record = {"run_id": spec["run_id"], **spec["meta"], "complete": False,
-                      "reason": f"refused: {exc}"}
+                      "reason": f"{REFUSED}{exc}"}
             return record, quantities.run_quantities(None, record, self.endpoint_params,
                                                      math.nan, math.nan)
         run = self.session.run_parsed(parsed, spec)
@@ -125,6 +125,8 @@ class Evaluator:
         return rows, score(method, by_condition)
 
 
+REFUSED = "refused: "
+"""The reason prefix of a run whose spec sim refused (``Evaluator.run``)."""
 RUN_KEYS = ("run_id", "candidate_id", "condition", "complete", "reason")
 
 
@@ -149,7 +151,7 @@ def candidate_row(candidate, method: Identification, scored: Scored,
     row = {"candidate_id": candidate.id, "stage": candidate.stage, "round": candidate.round,
            "centre": candidate.centre,
            "incomplete_runs": sum(not r["complete"] for r in runs),
-           "refused": any(str(r["reason"]).startswith("refused:") for r in runs)}
+           "refused": any(str(r["reason"]).startswith(REFUSED) for r in runs)}
     values = candidate.values(method)
     for p, u in zip(method.parameters, candidate.unit, strict=True):
         row[f"u_{p.id}"] = u

@@ -65,12 +65,10 @@ def platform_overrides(values: Mapping[str, float], vehicle_doc: Mapping) -> Pla
     if "damping_ratio" in values:
         v["suspension"]["damper_rate_nspm"] = 2.0 * values["damping_ratio"] * sqrt(
             spring * sprung_corner)
-    for key, path in (("stop_zone_m", "stop_zone_m"), ("stop_coeff_npm2", "stop_coeff_npm2"),
-                      ("stop_damping_nspm", "stop_damping_nspm"),
-                      ("stop_rebound_damping", "stop_rebound_damping"),
-                      ("damper_rebound_ratio", "damper_rebound_ratio")):
+    for key in ("stop_zone_m", "stop_coeff_npm2", "stop_damping_nspm", "stop_rebound_damping",
+                "damper_rebound_ratio"):   # suspension keys of the same name
         if key in values:
-            v["suspension"][path] = float(values[key])
+            v["suspension"][key] = float(values[key])
     wheelbase = values.get("wheelbase_m", geometry["wheelbase_m"])
     if "wheelbase_m" in values:
         v["geometry"]["wheelbase_m"] = float(wheelbase)
@@ -83,3 +81,27 @@ def platform_overrides(values: Mapping[str, float], vehicle_doc: Mapping) -> Pla
     fillet = values.get("entry_fillet_radius_m")
     return PlatformOverrides(vehicle={k: d for k, d in v.items() if d},
                              fillet_radius_m=None if fillet is None else float(fillet))
+
+
+def nominal_values(vehicle_doc: Mapping, fillet_radius_m: float) -> dict[str, float]:
+    """The nominal platform's value of every parameter, the inverse of the conversions of
+    :func:`platform_overrides` (ride frequency and damping ratio from the at-wheel rates,
+    front share from the COM offset); ``fillet_radius_m`` is the ramps' own fillet."""
+    mass, geometry, suspension = (vehicle_doc["mass"], vehicle_doc["geometry"],
+                                  vehicle_doc["suspension"])
+    m_s = mass["chassis_kg"] / 4.0
+    k, c = suspension["spring_rate_npm"], suspension["damper_rate_nspm"]
+    wheelbase = geometry["wheelbase_m"]
+    return {"stop_zone_m": suspension["stop_zone_m"],
+            "stop_coeff_npm2": suspension["stop_coeff_npm2"],
+            "stop_damping_nspm": suspension["stop_damping_nspm"],
+            "stop_rebound_damping": suspension.get("stop_rebound_damping", 1.0),
+            "damper_rebound_ratio": suspension.get("damper_rebound_ratio", 1.0),
+            "damping_ratio": c / (2.0 * sqrt(k * m_s)),
+            "ride_frequency_hz": sqrt(k / m_s) / (2.0 * pi),
+            "com_height_m": geometry["com_height_static_m"],
+            "front_weight_share": 0.5 + geometry["cog_forward_m"] / wheelbase,
+            "unsprung_kg": mass["hub_kg"] + mass["wheel_kg"],
+            "wheelbase_m": wheelbase,
+            "tyre_rate_npm": vehicle_doc["physics"]["tyre"]["stiffness_npm"],
+            "entry_fillet_radius_m": fillet_radius_m}

@@ -49,8 +49,10 @@ PAIRED_QUANTITIES = {"static_pitch_change_deg": ("settled_pitch_rad", math.degre
                      "static_height_change_cm": ("settled_z_m", 100.0)}
 """Static changes versus the target's reference condition: (run quantity, unit factor)."""
 
-QUANTITIES = (*RUN_QUANTITIES[:7], *PAIRED_QUANTITIES)
-"""Every quantity a target may name."""
+QUANTITIES = (*(q for q in RUN_QUANTITIES if not q.startswith("settled_")),
+              *PAIRED_QUANTITIES)
+"""Every quantity a target may name: the per-run ones but the settled state, which a
+target reads only as a static change (``PAIRED_QUANTITIES``)."""
 
 
 def budgets_degps(spins: Sequence[float], envelope_radps: float, wheel_inertia: float,
@@ -75,7 +77,8 @@ def run_quantities(trace: pd.DataFrame, record: Mapping, endpoint_params: Mappin
         out[key] = float(ends[key])
     lip_x = record.get("lip_x_m")
     if lip_x is None or not math.isfinite(lip_x):     # flat ground: a static run
-        out["settled_z_m"], out["settled_pitch_rad"] = settled_state(trace).values()
+        settled = settled_state(trace)
+        out["settled_z_m"], out["settled_pitch_rad"] = settled["z_m"], settled["pitch_rad"]
         return out
     events = find_events(trace, float(record["face_start_x_m"]), params)
     if events.takeoff is not None:

@@ -7,7 +7,6 @@ targets, and the method's provenance. Rendered with the main report's block mode
 from __future__ import annotations
 
 import json
-from math import pi, sqrt
 from pathlib import Path
 
 import numpy as np
@@ -17,6 +16,7 @@ import provenance
 from pipeline import layout
 from pipeline.identify import search
 from pipeline.identify.job import method_of, read_tables
+from pipeline.identify.parameters import nominal_values
 from pipeline.protocol import freeze
 from pipeline.protocol.identification import Identification
 from pipeline.records import chain
@@ -24,6 +24,8 @@ from pipeline.report.render import markdown
 from pipeline.report.render.document import Badge, Figure, Heading, Table, Text
 
 FIGURE = "search.png"
+NOMINAL_FILLET_PROFILE = "tabletop_35"
+"""A ramp of the nominal terrain whose entry fillet is the one every ramp shares (10 m)."""
 
 
 def search_figure(method: Identification, candidates: pd.DataFrame, checked: pd.DataFrame,
@@ -105,27 +107,6 @@ def _ranges_frame(method: Identification, row: pd.Series, nominal: dict) -> pd.D
     return pd.DataFrame(out)
 
 
-def nominal_values(protocol) -> dict[str, float]:
-    """The nominal platform's value of each free parameter (protocol/vehicle.yaml and
-    terrain.yaml's 10 m fillet), in the parameters' own units."""
-    v = protocol.vehicle
-    m_s = v["mass"]["chassis_kg"] / 4.0
-    k, c = v["suspension"]["spring_rate_npm"], v["suspension"]["damper_rate_nspm"]
-    wb = v["geometry"]["wheelbase_m"]
-    return {"stop_zone_m": v["suspension"]["stop_zone_m"],
-            "stop_coeff_npm2": v["suspension"]["stop_coeff_npm2"],
-            "stop_damping_nspm": v["suspension"]["stop_damping_nspm"],
-            "stop_rebound_damping": 1.0, "damper_rebound_ratio": 1.0,
-            "damping_ratio": round(c / (2.0 * sqrt(k * m_s)), 4),
-            "ride_frequency_hz": round(sqrt(k / m_s) / (2.0 * pi), 4),
-            "com_height_m": v["geometry"]["com_height_static_m"],
-            "front_weight_share": 0.5 + v["geometry"]["cog_forward_m"] / wb,
-            "unsprung_kg": v["mass"]["hub_kg"] + v["mass"]["wheel_kg"],
-            "wheelbase_m": wb, "tyre_rate_npm": v["physics"]["tyre"]["stiffness_npm"],
-            "entry_fillet_radius_m": protocol.terrain["profiles"]["tabletop_35"][
-                "fillet_radius_m"]}
-
-
 def _targets_frame(method: Identification, best: pd.DataFrame) -> pd.DataFrame:
     rows = []
     for t in method.targets:
@@ -145,7 +126,7 @@ def document(protocol, out: Path) -> list:
     """The report's blocks; writes the figure and records.json under ``out``."""
     method = method_of(protocol)
     result_chain = chain.verify(protocol)
-    provenance.write_json(Path(layout.IDENTIFY_RECORDS),
+    provenance.write_json(Path(out) / Path(layout.IDENTIFY_RECORDS).name,
                           {"root_sha256": result_chain.root_sha256,
                            "files": result_chain.files})
     candidates, _ = read_tables(protocol, layout.identify_search_paths(
@@ -187,7 +168,9 @@ def document(protocol, out: Path) -> list:
               wide=True),
         Heading(2, "The chosen set against its ranges" if chosen else
                 "The best candidate against its ranges"),
-        Table(_ranges_frame(method, shown, nominal_values(protocol)),
+        Table(_ranges_frame(method, shown, nominal_values(
+            protocol.vehicle, protocol.terrain["profiles"][NOMINAL_FILLET_PROFILE][
+                "fillet_radius_m"])),
               f"Candidate {shown['candidate_id']}: each parameter's value, the nominal "
               "platform's, and its position in the range (0 = low, 1 = high).",
               anchor="ranges"),

@@ -269,3 +269,16 @@ def test_the_lowest_ranked_passing_candidate_at_no_edge_is_chosen(ci_method):
     none = select.decide(ci_method, cands, checked.iloc[:2], check_runs)
     assert none.chosen is None and "nominal platform stays" in none.reason
 
+
+
+def test_the_nominal_values_are_the_inverse_of_the_conversions(method, vehicle):
+    """platform_overrides(nominal_values) gives back vehicle.yaml's rates, COM offset and
+    masses: the report's "nominal" column is the car the protocol runs."""
+    nominal = parameters.nominal_values(vehicle, 10.0)
+    assert set(nominal) == set(method.parameter_ids)
+    o = parameters.platform_overrides(nominal, vehicle)
+    for key in ("spring_rate_npm", "damper_rate_nspm", "stop_zone_m"):
+        assert o.vehicle["suspension"][key] == pytest.approx(vehicle["suspension"][key])
+    assert o.vehicle["geometry"]["cog_forward_m"] == pytest.approx(0.0, abs=1e-12)
+    assert o.vehicle["mass"]["chassis_kg"] == pytest.approx(vehicle["mass"]["chassis_kg"])
+    assert o.fillet_radius_m == 10.0
